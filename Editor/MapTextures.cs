@@ -1,0 +1,24 @@
+using UnityEngine;
+
+namespace GPUAnimBaker.Editor
+{
+    /// <summary>Creates map textures from baked texel data: linear, no mipmaps, clamped, filtered as the layout allows.</summary>
+    static class MapTextures
+    {
+        public static Texture2D Create(MapSetPlan map, LayoutPlan plan, int file, byte[] texels)
+        {
+            var format = plan.Precision == Precision.Half ? TextureFormat.RGBAHalf : TextureFormat.RGB24;
+            var texture = new Texture2D(map.Width, map.Height, format, false, true)
+            {
+                name = System.IO.Path.GetFileNameWithoutExtension(map.Files[file]),
+                wrapMode = TextureWrapMode.Clamp,
+                filterMode = MapSampling.Filter(plan.Precision, plan.RowsPerFrame) == MapFilter.Bilinear
+                    ? FilterMode.Bilinear
+                    : FilterMode.Point
+            };
+            texture.LoadRawTextureData(texels);
+            texture.Apply(false, false);
+            return texture;
+        }
+    }
+}

@@ -1,0 +1,60 @@
+using System.Collections.Generic;
+
+namespace GPUAnimBaker
+{
+    /// <summary>The sampled frames of one clip.</summary>
+    public sealed class ClipFrames
+    {
+        public string Name;
+
+        /// <summary>Clip length in seconds.</summary>
+        public float Length;
+
+        public bool Loop;
+
+        /// <summary>One array per frame, vertexCount positions of 3 floats each, in model space.</summary>
+        public readonly List<float[]> Frames = new List<float[]>();
+
+        /// <summary>Optional: what each frame came from (a file, an asset), used in error messages.</summary>
+        public readonly List<string> FrameSources = new List<string>();
+
+        public string SourceOf(int frame) =>
+            frame < FrameSources.Count ? FrameSources[frame] : $"clip '{Name}' frame {frame}";
+    }
+
+    /// <summary>Bake options an artist chooses.</summary>
+    public sealed class BakeSettings
+    {
+        public Precision Precision = Precision.Rgb24;
+        public Layout Layout = Layout.PerClip;
+        public int MaxWidth = LayoutPlan.DefaultMaxWidth;
+
+        /// <summary>Sample-rate override the frames were taken at; 0 when each clip's frame rate was used.</summary>
+        public float SampleRate;
+    }
+
+    /// <summary>Who made a bundle: written to the manifest's <c>source</c>.</summary>
+    public sealed class BakeSource
+    {
+        public string Tool = "gpuanim-bake";
+        public string ToolVersion = PackageVersion.Value;
+
+        /// <summary>The job file or asset path baked.</summary>
+        public string Input = "";
+    }
+
+    /// <summary>Everything a bake needs: the model's name, settings and sampled clips.</summary>
+    public sealed class BakeInput
+    {
+        public string Name;
+        public BakeSettings Settings = new BakeSettings();
+        public BakeSource Source = new BakeSource();
+        public readonly List<ClipFrames> Clips = new List<ClipFrames>();
+    }
+
+    /// <summary>The package version, kept equal to package.json (a test checks it).</summary>
+    public static class PackageVersion
+    {
+        public const string Value = "0.1.0";
+    }
+}

@@ -1,0 +1,98 @@
+using System.Collections.Generic;
+
+namespace GPUAnimBaker
+{
+    /// <summary>The maps of a bake, with the plan and sampler params that decode them.</summary>
+    public sealed class BakeResult
+    {
+        public LayoutPlan Plan;
+        public SamplerParams SamplerParams;
+        public Bounds3 Bounds;
+
+        /// <summary>Per map set, per file: texel data in texel order (see <see cref="PositionEncoder"/>).</summary>
+        public byte[][][] Maps;
+    }
+
+    /// <summary>Turns sampled frames into maps. Engine-free: the Unity baker and the offline command both call it.</summary>
+    public static class Baker
+    {
+        /// <summary>Validates <paramref name="input"/> and encodes every frame. Throws <see cref="BakeException"/> on bad input.</summary>
+        public static BakeResult Bake(BakeInput input)
+        {
+            var vertexCount = Validate(input);
+            var names = new List<string>();
+            var frames = new List<int>();
+            foreach (var clip in input.Clips)
+            {
+                names.Add(clip.Name);
+                frames.Add(clip.Frames.Count);
+            }
+            var settings = input.Settings;
+            var plan = LayoutPlan.Create(input.Name, settings.Precision, settings.Layout, vertexCount, settings.MaxWidth, names, frames);
+
+            var bounds = Bounds3.Empty;
+            foreach (var clip in input.Clips)
+                foreach (var frame in clip.Frames)
+                    bounds.Encapsulate(frame);
+            var samplerParams = SamplerParams.For(settings.Precision, bounds);
+
+            var encoder = new PositionEncoder(settings.Precision, samplerParams);
+            var maps = new byte[plan.Maps.Length][][];
+            for (var m = 0; m < maps.Length; m++) maps[m] = encoder.CreateMaps(plan.Maps[m].Width, plan.Maps[m].Height);
+            for (var c = 0; c < input.Clips.Count; c++)
+            {
+                var placement = plan.Clips[c];
+                var clip = input.Clips[c];
+                for (var f = 0; f < clip.Frames.Count; f++)
+                    encoder.EncodeFrame(clip.Frames[f], f, placement, plan.Width, maps[placement.Map]);
+            }
+            return new BakeResult { Plan = plan, SamplerParams = samplerParams, Bounds = bounds, Maps = maps };
+        }
+
+        /// <summary>Checks names, lengths, vertex counts and coordinates; returns the vertex count.</summary>
+        public static int Validate(BakeInput input)
+        {
+            var model = string.IsNullOrEmpty(input.Name) ? "(unnamed model)" : input.Name;
+            if (string.IsNullOrEmpty(input.Name)) throw new BakeException(model, "the bake has no name; give the model a name");
+            if (input.Clips.Count == 0) throw new BakeException(model, "no clip to bake; include at least one clip");
+            var vertexCount = -1;
+            string firstSource = null;
+            foreach (var clip in input.Clips)
+            {
+                var subject = $"clip '{clip.Name}'";
+                if (float.IsNaN(clip.Length) || float.IsInfinity(clip.Length) || clip.Length <= 0f)
+                    throw new BakeException(subject, $"the clip is {clip.Length} s long; give it a length greater than 0 (a zero-length clip has nothing to play)");
+                if (clip.Frames.Count == 0) throw new BakeException(subject, "the clip has no frames");
+                for (var f = 0; f < clip.Frames.Count; f++)
+                {
+                    var frame = clip.Frames[f];
+                    if (frame == null || frame.Length == 0 || frame.Length % 3 != 0)
+                        throw new BakeException(clip.SourceOf(f), "the frame has no positions, or a count that is not a multiple of 3");
+                    var count = frame.Length / 3;
+                    if (vertexCount < 0)
+                    {
+                        vertexCount = count;
+                        firstSource = clip.SourceOf(f);
+                    }
+                    else if (count != vertexCount)
+                        throw new BakeException(clip.SourceOf(f),
+                            $"has {count} vertices but {firstSource} has {vertexCount}; every frame of every clip must have the same vertices in the same order");
+                    CheckCoordinates(input.Settings.Precision, frame, clip.SourceOf(f));
+                }
+            }
+            return vertexCount;
+        }
+
+        static void CheckCoordinates(Precision precision, float[] frame, string source)
+        {
+            for (var i = 0; i < frame.Length; i++)
+            {
+                var value = frame[i];
+                if (float.IsNaN(value) || float.IsInfinity(value))
+                    throw new BakeException(source, $"vertex {i / 3} has a coordinate that is {value}; fix the mesh or the animation so every position is finite");
+                if (precision == Precision.Half && (value > HalfFloat.MaxValue || value < -HalfFloat.MaxValue))
+                    throw new BakeException(source, $"vertex {i / 3} has a coordinate {value} beyond the half-float range (±{HalfFloat.MaxValue}); use an rgb24 precision mode or scale the model down");
+            }
+        }
+    }
+}

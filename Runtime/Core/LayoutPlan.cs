@@ -1,0 +1,147 @@
+using System;
+using System.Collections.Generic;
+
+namespace GPUAnimBaker
+{
+    /// <summary>One map set: its size and the clips it holds.</summary>
+    public sealed class MapSetPlan
+    {
+        public string Name;
+        public int Width;
+        public int Height;
+        public string[] Files;
+        public readonly List<int> Clips = new List<int>();
+    }
+
+    /// <summary>Where a clip's frames are: which map set, from which row.</summary>
+    public readonly struct ClipPlacement
+    {
+        public readonly int Map;
+        public readonly int FirstRow;
+        public readonly int Frames;
+        public readonly int RowsPerFrame;
+
+        public ClipPlacement(int map, int firstRow, int frames, int rowsPerFrame)
+        {
+            Map = map;
+            FirstRow = firstRow;
+            Frames = frames;
+            RowsPerFrame = rowsPerFrame;
+        }
+
+        /// <summary>Texel of vertex <paramref name="vertex"/> of frame <paramref name="frame"/>, for a map <paramref name="width"/> wide.</summary>
+        public void Texel(int vertex, int frame, int width, out int x, out int y)
+        {
+            x = vertex % width;
+            y = FirstRow + frame * RowsPerFrame + vertex / width;
+        }
+    }
+
+    /// <summary>Sizes and placement of every map of a bake, decided before anything is sampled.</summary>
+    public sealed class LayoutPlan
+    {
+        /// <summary>The size OpenGL ES 3.0 guarantees for a texture side.</summary>
+        public const int DefaultMaxWidth = 2048;
+
+        /// <summary>Unity's largest texture side.</summary>
+        public const int MaxTextureSize = 16384;
+
+        public Precision Precision { get; private set; }
+        public Layout Layout { get; private set; }
+        public int VertexCount { get; private set; }
+        public int MaxWidth { get; private set; }
+        public int Width { get; private set; }
+        public int RowsPerFrame { get; private set; }
+        public MapSetPlan[] Maps { get; private set; }
+        public ClipPlacement[] Clips { get; private set; }
+
+        /// <summary>Bytes of texture memory all maps take (no mipmaps).</summary>
+        public long TextureBytes
+        {
+            get
+            {
+                var perTexel = Precision == Precision.Half ? 8 : 3;
+                long total = 0;
+                foreach (var map in Maps) total += (long)map.Width * map.Height * perTexel * map.Files.Length;
+                return total;
+            }
+        }
+
+        /// <summary>
+        /// Plans the maps for clips of <paramref name="clipFrames"/> frames each. Vertices wrap over
+        /// several rows when there are more than <paramref name="maxWidth"/>.
+        /// </summary>
+        public static LayoutPlan Create(string modelName, Precision precision, Layout layout, int vertexCount,
+            int maxWidth, IList<string> clipNames, IList<int> clipFrames)
+        {
+            if (vertexCount < 1) throw new BakeException(modelName, "the mesh has no vertices");
+            if (maxWidth < 1 || maxWidth > MaxTextureSize)
+                throw new BakeException(modelName, $"max width {maxWidth} is out of range; use 1 to {MaxTextureSize} (default {DefaultMaxWidth})");
+            if (clipNames.Count == 0 || clipNames.Count != clipFrames.Count)
+                throw new BakeException(modelName, "no clip to bake; include at least one clip");
+            RequireUniqueNames(modelName, clipNames);
+
+            var rowsPerFrame = (vertexCount + maxWidth - 1) / maxWidth;
+            var width = (vertexCount + rowsPerFrame - 1) / rowsPerFrame;
+            var plan = new LayoutPlan
+            {
+                Precision = precision,
+                Layout = layout,
+                VertexCount = vertexCount,
+                MaxWidth = maxWidth,
+                Width = width,
+                RowsPerFrame = rowsPerFrame
+            };
+
+            var maps = new List<MapSetPlan>();
+            var clips = new ClipPlacement[clipNames.Count];
+            MapSetPlan atlas = null;
+            for (var i = 0; i < clipNames.Count; i++)
+            {
+                if (clipFrames[i] < 1) throw new BakeException(clipNames[i], "the clip has no frames");
+                MapSetPlan map;
+                if (layout == Layout.Atlas)
+                {
+                    if (atlas == null) maps.Add(atlas = NewMap(modelName, null, precision, width));
+                    map = atlas;
+                }
+                else
+                {
+                    map = NewMap(modelName, clipNames[i], precision, width);
+                    maps.Add(map);
+                }
+                var rows = (long)clipFrames[i] * rowsPerFrame;
+                if (map.Height + rows > MaxTextureSize)
+                    throw new BakeException(clipNames[i],
+                        $"the map '{map.Name}' would be {map.Height + rows} texels high, more than Unity's {MaxTextureSize}; " +
+                        "lower the sample rate, use the per-clip layout, or raise the max width");
+                clips[i] = new ClipPlacement(maps.IndexOf(map), map.Height, clipFrames[i], rowsPerFrame);
+                map.Height += (int)rows;
+                map.Clips.Add(i);
+            }
+            plan.Maps = maps.ToArray();
+            plan.Clips = clips;
+            return plan;
+        }
+
+        static MapSetPlan NewMap(string model, string clip, Precision precision, int width)
+        {
+            var name = FileNames.MapName(model, clip, precision);
+            return new MapSetPlan { Name = name, Width = width, Files = FileNames.MapFiles(name, precision) };
+        }
+
+        static void RequireUniqueNames(string model, IList<string> clipNames)
+        {
+            var seen = new Dictionary<string, string>(StringComparer.OrdinalIgnoreCase);
+            foreach (var name in clipNames)
+            {
+                if (string.IsNullOrEmpty(name)) throw new BakeException(model, "a clip has no name; give every clip a name");
+                var file = FileNames.Sanitize(name);
+                if (seen.TryGetValue(file, out var other))
+                    throw new BakeException(model,
+                        $"clips '{other}' and '{name}' would write the same files ('{file}'); rename one of them");
+                seen.Add(file, name);
+            }
+        }
+    }
+}

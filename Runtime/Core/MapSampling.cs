@@ -1,0 +1,32 @@
+namespace GPUAnimBaker
+{
+    /// <summary>Texture filter a map needs.</summary>
+    public enum MapFilter
+    {
+        /// <summary>Exact texel fetches only; the shader blends frames with two samples.</summary>
+        Point,
+        /// <summary>Hardware bilinear may blend two adjacent frame rows in one fetch.</summary>
+        Bilinear
+    }
+
+    /// <summary>How maps are sampled: always linear data (never sRGB), no mipmaps, clamped.</summary>
+    public static class MapSampling
+    {
+        /// <summary>
+        /// Bilinear only where frames of a clip sit in adjacent rows (one row per frame) and the stored
+        /// values interpolate: the high and low bytes of rgb24x2 do not.
+        /// </summary>
+        public static MapFilter Filter(Precision precision, int rowsPerFrame) =>
+            rowsPerFrame == 1 && precision != Precision.Rgb24x2 ? MapFilter.Bilinear : MapFilter.Point;
+    }
+
+    /// <summary>Material property names shared by the shaders, the baker and the docs.</summary>
+    public static class ShaderPropertyNames
+    {
+        /// <summary>offset xyz and uniform scale w (1 in per-axis modes).</summary>
+        public const string SamplerParams = "_SamplerParams";
+
+        /// <summary>Per-axis scale xyz, for rgb24-axis and rgb24x2.</summary>
+        public const string SamplerScale = "_SamplerScale";
+    }
+}

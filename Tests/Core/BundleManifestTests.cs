@@ -1,0 +1,111 @@
+using System;
+using System.Globalization;
+using System.IO;
+using System.Text;
+using NUnit.Framework;
+
+namespace GPUAnimBaker.Tests
+{
+    public class BundleManifestTests
+    {
+        static string BakeJson(Precision precision, Layout layout)
+        {
+            var input = new BakeInput { Name = "Fox \"v2\"" };
+            input.Settings.Precision = precision;
+            input.Settings.Layout = layout;
+            input.Settings.MaxWidth = 2;
+            input.Source.Input = "fox.job.json";
+            foreach (var name in new[] { "Run", "Walk" })
+            {
+                var clip = new ClipFrames { Name = name, Length = 1.1583333f, Loop = name == "Run" };
+                clip.Frames.Add(new[] { 0f, 1f, 2f, 3f, 4f, 5f, 6f, 7f, 8f });
+                clip.Frames.Add(new[] { 1f, 1f, 2f, 3f, 4f, 5f, 6f, 7f, 8.5f });
+                input.Clips.Add(clip);
+            }
+            return BundleManifest.ToJson(input, Baker.Bake(input));
+        }
+
+        [Test]
+        public void ToJson_HoldsWhatADecoderNeeds()
+        {
+            var json = BakeJson(Precision.Rgb24x2, Layout.Atlas);
+            StringAssert.Contains("\"format\": \"gpuanim-bundle\"", json);
+            StringAssert.Contains("\"formatVersion\": 1", json);
+            StringAssert.Contains("\"name\": \"Fox \\\"v2\\\"\"", json);
+            StringAssert.Contains("\"vertexCount\": 3", json);
+            StringAssert.Contains("\"precision\": \"rgb24x2\"", json);
+            StringAssert.Contains("\"layout\": \"atlas\"", json);
+            StringAssert.Contains("\"offset\": [0, 1, 2]", json);
+            StringAssert.Contains("\"scale\": [6, 6, 6.5]", json);
+            StringAssert.Contains("\"width\": 2", json);
+            StringAssert.Contains("\"height\": 8", json);
+            StringAssert.Contains("\"textureFormat\": \"RGB24\"", json);
+            StringAssert.Contains("\"files\": [\"Fox__v2__Atlas_AnimMap_RGB24x2_Hi.png\", \"Fox__v2__Atlas_AnimMap_RGB24x2_Lo.png\"]", json);
+            StringAssert.Contains("\"firstRow\": 4", json);
+            StringAssert.Contains("\"rowsPerFrame\": 2", json);
+            StringAssert.Contains("\"length\": 1.1583333", json);
+            StringAssert.Contains("\"loop\": true", json);
+            StringAssert.Contains("\"reference\": \"reference/Walk\"", json);
+            StringAssert.Contains("\"input\": \"fox.job.json\"", json);
+            StringAssert.Contains("\"maxWidth\": 2", json);
+        }
+
+        [Test]
+        public void ToJson_BracketsBalanceAndNoTrailingCommas()
+        {
+            var json = BakeJson(Precision.Half, Layout.PerClip);
+            var depth = 0;
+            var inString = false;
+            for (var i = 0; i < json.Length; i++)
+            {
+                var c = json[i];
+                if (c == '"' && json[i - 1] != '\\') inString = !inString;
+                if (inString) continue;
+                if (c == '{' || c == '[') depth++;
+                if (c == '}' || c == ']') depth--;
+                Assert.GreaterOrEqual(depth, 0);
+                if (c == ',') StringAssert.DoesNotStartWith("}", json.Substring(i + 1).TrimStart());
+            }
+            Assert.AreEqual(0, depth);
+            StringAssert.Contains("\"textureFormat\": \"RGBAHalf\"", json);
+            StringAssert.Contains("Fox__v2__Walk_AnimMap_RGBAHalf.npy", json);
+        }
+
+        [Test]
+        public void Format_FloatsRoundTrip()
+        {
+            var random = new Random(3);
+            var bytes = new byte[4];
+            for (var i = 0; i < 100000; i++)
+            {
+                random.NextBytes(bytes);
+                var value = BitConverter.ToSingle(bytes, 0);
+                if (float.IsNaN(value) || float.IsInfinity(value)) continue;
+                var text = JsonWriter.Format(value);
+                Assert.AreEqual(value, float.Parse(text, CultureInfo.InvariantCulture), text);
+            }
+        }
+
+        [Test]
+        public void Format_NaN_Throws()
+        {
+            Assert.Throws<ArgumentException>(() => JsonWriter.Format(float.NaN));
+        }
+
+        [Test]
+        public void NpyHeader_IsAlignedAndDescribesTheMap()
+        {
+            var stream = new MemoryStream();
+            NpyWriter.WriteHalfMap(stream, 3, 2, new byte[3 * 2 * 8]);
+            var bytes = stream.ToArray();
+            Assert.AreEqual(0x93, bytes[0]);
+            Assert.AreEqual("NUMPY", Encoding.ASCII.GetString(bytes, 1, 5));
+            var headerLength = bytes[8] | (bytes[9] << 8);
+            Assert.AreEqual(0, (10 + headerLength) % 64);
+            var header = Encoding.ASCII.GetString(bytes, 10, headerLength);
+            StringAssert.Contains("'descr': '<f2'", header);
+            StringAssert.Contains("'shape': (2, 3, 4)", header);
+            Assert.AreEqual(10 + headerLength + 48, bytes.Length);
+        }
+    }
+}

@@ -1,0 +1,114 @@
+using NUnit.Framework;
+
+namespace GPUAnimBaker.Tests
+{
+    public class LayoutPlanTests
+    {
+        static LayoutPlan Plan(Layout layout, int vertices, int maxWidth, Precision precision = Precision.Rgb24, params int[] frames)
+        {
+            var names = new string[frames.Length];
+            for (var i = 0; i < names.Length; i++) names[i] = "Clip" + i;
+            return LayoutPlan.Create("Fox", precision, layout, vertices, maxWidth, names, frames);
+        }
+
+        [Test]
+        public void PerClip_OneMapPerClip_SeedLayout()
+        {
+            var plan = Plan(Layout.PerClip, 1728, 2048, Precision.Rgb24, 64, 256);
+            Assert.AreEqual(2, plan.Maps.Length);
+            Assert.AreEqual(1, plan.RowsPerFrame);
+            Assert.AreEqual(1728, plan.Maps[0].Width);
+            Assert.AreEqual(64, plan.Maps[0].Height);
+            Assert.AreEqual(256, plan.Maps[1].Height);
+            Assert.AreEqual(0, plan.Clips[1].FirstRow);
+            Assert.AreEqual(1, plan.Clips[1].Map);
+            Assert.AreEqual("Fox_Clip1_AnimMap_RGB24", plan.Maps[1].Name);
+            Assert.AreEqual(new[] { "Fox_Clip1_AnimMap_RGB24.png" }, plan.Maps[1].Files);
+        }
+
+        [Test]
+        public void Atlas_StacksClipsInTableOrder()
+        {
+            var plan = Plan(Layout.Atlas, 100, 2048, Precision.Rgb24x2, 70, 206, 43);
+            Assert.AreEqual(1, plan.Maps.Length);
+            Assert.AreEqual(319, plan.Maps[0].Height);
+            Assert.AreEqual(new[] { 0, 70, 276 }, new[] { plan.Clips[0].FirstRow, plan.Clips[1].FirstRow, plan.Clips[2].FirstRow });
+            Assert.AreEqual(new[] { "Fox_Atlas_AnimMap_RGB24x2_Hi.png", "Fox_Atlas_AnimMap_RGB24x2_Lo.png" }, plan.Maps[0].Files);
+            Assert.AreEqual(2L * 100 * 319 * 3, plan.TextureBytes);
+        }
+
+        [Test]
+        public void Wrap_FoxAt512_FourRowsPerFrameOf432()
+        {
+            var plan = Plan(Layout.Atlas, 1728, 512, Precision.Rgb24, 70, 10);
+            Assert.AreEqual(4, plan.RowsPerFrame);
+            Assert.AreEqual(432, plan.Width);
+            Assert.AreEqual(320, plan.Maps[0].Height);
+            Assert.AreEqual(280, plan.Clips[1].FirstRow);
+        }
+
+        [Test]
+        public void Wrap_EveryVertexOfEveryFrameHasItsOwnTexel()
+        {
+            var plan = Plan(Layout.Atlas, 1000, 300, Precision.Rgb24, 3, 2);
+            Assert.AreEqual(4, plan.RowsPerFrame);
+            Assert.AreEqual(250, plan.Width);
+            var used = new bool[plan.Width * plan.Maps[0].Height];
+            for (var c = 0; c < 2; c++)
+                for (var f = 0; f < plan.Clips[c].Frames; f++)
+                    for (var v = 0; v < 1000; v++)
+                    {
+                        plan.Clips[c].Texel(v, f, plan.Width, out var x, out var y);
+                        Assert.Less(x, plan.Width);
+                        Assert.IsFalse(used[y * plan.Width + x], $"clip {c} frame {f} vertex {v}");
+                        used[y * plan.Width + x] = true;
+                    }
+        }
+
+        [Test]
+        public void Wrap_PaddingIsLessThanOneRow()
+        {
+            var plan = Plan(Layout.PerClip, 2049, 2048, Precision.Rgb24, 1);
+            Assert.AreEqual(2, plan.RowsPerFrame);
+            Assert.AreEqual(1025, plan.Width);
+        }
+
+        [Test]
+        public void TooTall_ThrowsNamingTheClipAndTheFix()
+        {
+            var e = Assert.Throws<BakeException>(() => Plan(Layout.Atlas, 10, 2048, Precision.Rgb24, 16000, 1000));
+            Assert.AreEqual("Clip1", e.Subject);
+            StringAssert.Contains("16384", e.Message);
+        }
+
+        [TestCase(0)]
+        [TestCase(16385)]
+        public void BadMaxWidth_Throws(int maxWidth)
+        {
+            Assert.Throws<BakeException>(() => Plan(Layout.Atlas, 10, maxWidth, Precision.Rgb24, 4));
+        }
+
+        [Test]
+        public void ClipNamesThatWriteTheSameFiles_Throw()
+        {
+            var e = Assert.Throws<BakeException>(() =>
+                LayoutPlan.Create("Fox", Precision.Rgb24, Layout.PerClip, 10, 2048, new[] { "Run!", "run?" }, new[] { 2, 2 }));
+            StringAssert.Contains("rename", e.Message);
+        }
+
+        [Test]
+        public void Filter_BilinearOnlyForAdjacentRowsOfOneByteMaps()
+        {
+            Assert.AreEqual(MapFilter.Bilinear, MapSampling.Filter(Precision.Rgb24, 1));
+            Assert.AreEqual(MapFilter.Bilinear, MapSampling.Filter(Precision.Half, 1));
+            Assert.AreEqual(MapFilter.Point, MapSampling.Filter(Precision.Rgb24, 4));
+            Assert.AreEqual(MapFilter.Point, MapSampling.Filter(Precision.Rgb24x2, 1));
+        }
+
+        [TestCase("Run", ExpectedResult = "Run")]
+        [TestCase("Armature|Run 01", ExpectedResult = "Armature_Run_01")]
+        [TestCase("..", ExpectedResult = "__")]
+        [TestCase("", ExpectedResult = "_")]
+        public string Sanitize_KeepsSafeCharacters(string name) => FileNames.Sanitize(name);
+    }
+}

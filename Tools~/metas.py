@@ -1,0 +1,109 @@
+"""Check (and create) the .meta files of the package.
+
+Unity imports every file and folder of a package except those whose name starts with
+'.' or ends with '~'; each needs a committed .meta with a unique GUID, or Unity ignores
+it in a package installed from git (which is immutable).
+
+Usage::
+
+    python "Tools~/metas.py"          # list problems, exit 1 if any
+    python "Tools~/metas.py" --fix    # write the missing .meta files, then check
+"""
+import argparse
+import os
+import re
+import sys
+import uuid
+
+GUID_LINE = re.compile(r"^guid: ([0-9a-f]{32})$", re.M)
+
+IMPORTERS = {
+    ".cs": "MonoImporter:\n  externalObjects: {}\n  serializedVersion: 2\n  defaultReferences: []\n"
+           "  executionOrder: 0\n  icon: {instanceID: 0}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n",
+    ".asmdef": "AssemblyDefinitionImporter:\n  externalObjects: {}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n",
+    ".md": "TextScriptImporter:\n  externalObjects: {}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n",
+    ".json": "TextScriptImporter:\n  externalObjects: {}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n",
+    ".shader": "ShaderImporter:\n  externalObjects: {}\n  defaultTextures: []\n  nonModifiableTextures: []\n"
+               "  userData: \n  assetBundleName: \n  assetBundleVariant: \n",
+}
+FOLDER = "folderAsset: yes\nDefaultImporter:\n  externalObjects: {}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
+
+
+def hidden(name):
+    """Whether Unity's importer skips a file or folder of this name."""
+    return name.startswith(".") or name.endswith("~")
+
+
+def imported_paths(root):
+    """Relative paths of every file and folder Unity imports, .meta files excluded."""
+    paths = []
+    for folder, dirs, files in os.walk(root):
+        dirs[:] = sorted(d for d in dirs if not hidden(d))
+        rel = os.path.relpath(folder, root)
+        for name in dirs:
+            paths.append(os.path.normpath(os.path.join(rel, name)))
+        for name in sorted(files):
+            if not hidden(name) and not name.endswith(".meta"):
+                paths.append(os.path.normpath(os.path.join(rel, name)))
+    return paths
+
+
+def meta_text(root, path):
+    """Text of a new .meta for a file or folder."""
+    body = FOLDER if os.path.isdir(os.path.join(root, path)) else IMPORTERS.get(
+        os.path.splitext(path)[1], "DefaultImporter:\n  externalObjects: {}\n  userData: \n"
+                                   "  assetBundleName: \n  assetBundleVariant: \n")
+    return "fileFormatVersion: 2\nguid: %s\n%s" % (uuid.uuid4().hex, body)
+
+
+def problems(root):
+    """Every missing, malformed, duplicate or orphaned .meta under root, one message each."""
+    found = []
+    guids = {}
+    for path in imported_paths(root):
+        meta = os.path.join(root, path + ".meta")
+        if not os.path.isfile(meta):
+            found.append("%s: no .meta; run python \"Tools~/metas.py\" --fix and commit it" % path)
+            continue
+        with open(meta, encoding="utf-8") as f:
+            text = f.read()
+        match = GUID_LINE.search(text)
+        if not text.startswith("fileFormatVersion: 2\n") or not match:
+            found.append("%s.meta: malformed (needs 'fileFormatVersion: 2' and a 32-hex-digit 'guid:')" % path)
+            continue
+        if os.path.isdir(os.path.join(root, path)) and "folderAsset: yes" not in text:
+            found.append("%s.meta: a folder's .meta needs 'folderAsset: yes'" % path)
+        other = guids.setdefault(match.group(1), path)
+        if other != path:
+            found.append("%s.meta: GUID %s is also used by %s.meta" % (path, match.group(1), other))
+    imported = set(imported_paths(root))
+    for folder, dirs, files in os.walk(root):
+        dirs[:] = [d for d in dirs if not hidden(d)]
+        for name in files:
+            if name.endswith(".meta") and not hidden(name):
+                asset = os.path.normpath(os.path.join(os.path.relpath(folder, root), name[:-5]))
+                if asset not in imported:
+                    found.append("%s: .meta of nothing; delete it" % os.path.join(os.path.relpath(folder, root), name))
+    return found
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--fix", action="store_true", help="write missing .meta files")
+    parser.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    args = parser.parse_args(argv)
+    if args.fix:
+        for path in imported_paths(args.root):
+            meta = os.path.join(args.root, path + ".meta")
+            if not os.path.exists(meta):
+                with open(meta, "w", encoding="utf-8", newline="\n") as f:
+                    f.write(meta_text(args.root, path))
+                print("wrote", path + ".meta")
+    found = problems(args.root)
+    for line in found:
+        print(line, file=sys.stderr)
+    return 1 if found else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
