@@ -1,12 +1,20 @@
+using System;
 using System.Drawing;
 using System.Drawing.Imaging;
+using System.IO;
 using System.Runtime.InteropServices;
 
 namespace GPUAnimBaker.Offline
 {
-    /// <summary>Writes RGB24 texel data as an 8-bit RGB PNG (System.Drawing), top row first as PNG stores it.</summary>
+    /// <summary>
+    /// Writes RGB24 texel data as an 8-bit RGB PNG (System.Drawing), top row first as PNG stores it,
+    /// with no colour-space chunks: a map is data, and gAMA/sRGB/cHRM/iCCP would invite a
+    /// viewer or importer to colour-convert it.
+    /// </summary>
     static class PngWriter
     {
+        static readonly string[] ColourChunks = { "gAMA", "sRGB", "cHRM", "iCCP" };
+
         public static void WriteRgb24(string path, int width, int height, byte[] texels)
         {
             using (var bitmap = new Bitmap(width, height, PixelFormat.Format24bppRgb))
@@ -26,8 +34,27 @@ namespace GPUAnimBaker.Offline
                     Marshal.Copy(row, 0, data.Scan0 + data.Stride * (height - 1 - y), data.Stride);
                 }
                 bitmap.UnlockBits(data);
-                bitmap.Save(path, ImageFormat.Png);
+                using (var png = new MemoryStream())
+                {
+                    bitmap.Save(png, ImageFormat.Png);
+                    File.WriteAllBytes(path, WithoutColourChunks(png.ToArray()));
+                }
             }
+        }
+
+        /// <summary>Copies a PNG chunk by chunk, leaving out the colour-space ones (each chunk carries its own CRC).</summary>
+        static byte[] WithoutColourChunks(byte[] png)
+        {
+            var result = new MemoryStream(png.Length);
+            result.Write(png, 0, 8);
+            for (var i = 8; i + 12 <= png.Length;)
+            {
+                var length = (png[i] << 24) | (png[i + 1] << 16) | (png[i + 2] << 8) | png[i + 3];
+                var type = System.Text.Encoding.ASCII.GetString(png, i + 4, 4);
+                if (Array.IndexOf(ColourChunks, type) < 0) result.Write(png, i, length + 12);
+                i += length + 12;
+            }
+            return result.ToArray();
         }
     }
 }
