@@ -1,0 +1,120 @@
+"""Decode a clip's positions from its maps, and the error bounds to judge them."""
+
+from typing import Sequence, Tuple
+
+import numpy as np
+
+from .manifest import Clip, Manifest
+from .tolerances import NOISE_RELATIVE
+
+# Largest stored value of an 8-bit channel and of rgb24x2's 16-bit pair.
+BYTE_MAX = 255
+PAIR_MAX = 65535
+# float16: 10 stored mantissa bits; normal numbers from 2**-14; above that
+# every binade [2**e, 2**(e+1)) has spacing 2**(e-10), below it 2**-24.
+HALF_MANTISSA_BITS = 10
+HALF_MIN_NORMAL_EXP = -14
+
+
+def texel_address(manifest: Manifest, clip: Clip) -> Tuple[np.ndarray, np.ndarray]:
+    """The texel of every vertex of every frame of a clip.
+
+    Returns
+    -------
+    y : (frames, vertexCount) int
+        Texel row, ``firstRow + f * rowsPerFrame + floor(v / W)``.
+    x : (vertexCount,) int
+        Texel column, ``v mod W``; the same in every frame.
+    """
+    width = manifest.maps[clip.map].width
+    vertex = np.arange(manifest.vertex_count)
+    frame = np.arange(clip.frames)
+    y = clip.first_row + frame[:, None] * clip.rows_per_frame + (vertex // width)[None, :]
+    return y, vertex % width
+
+
+def decode_clip(manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
+                clip: Clip) -> np.ndarray:
+    """Decode one clip's positions the way the spec's decoder does.
+
+    Parameters
+    ----------
+    manifest : Manifest
+    maps : sequence of tuple of ndarray
+        Every map set in texel order, as returned by `gpuanim.maps.load_maps`.
+    clip : Clip
+        One of ``manifest.clips``.
+
+    Returns
+    -------
+    positions : (frames, vertexCount, 3) float64
+        Model-space positions.
+    """
+    y, x = texel_address(manifest, clip)
+    texels = [m[y, x[None, :], :3].astype(np.float64) for m in maps[clip.map]]
+    if manifest.precision == "half":
+        return texels[0]
+    offset = np.asarray(manifest.offset, dtype=np.float64)
+    scale = np.asarray(manifest.scale, dtype=np.float64)
+    if manifest.precision == "rgb24x2":
+        high, low = texels
+        unit = (256.0 * high + low) / PAIR_MAX
+    else:
+        unit = texels[0] / BYTE_MAX
+    return unit * scale + offset
+
+
+def quantization_bound(manifest: Manifest, reference: np.ndarray) -> np.ndarray:
+    """The largest error the precision's rounding allows, per component.
+
+    Parameters
+    ----------
+    manifest : Manifest
+    reference : (..., 3) float
+        The positions that were encoded.
+
+    Returns
+    -------
+    bound : (3,) or (..., 3) float64
+        Per axis for the byte precisions ((3,), broadcasts against
+        ``reference``); per component for ``half`` (the shape of ``reference``).
+    """
+    scale = np.asarray(manifest.scale, dtype=np.float64)
+    if manifest.precision == "half":
+        return half_bound(reference)
+    if manifest.precision == "rgb24x2":
+        return 0.5 * scale / PAIR_MAX
+    return 0.5 * scale / BYTE_MAX
+
+
+def half_bound(values: np.ndarray) -> np.ndarray:
+    """Half the float16 spacing in the binade of each exact value.
+
+    The binade is taken from the value itself, not from its float16 rounding:
+    a value just below ``2**e`` may round up to ``2**e``, and its error is then
+    at most half the spacing *below* ``2**e``, i.e. half of
+    ``np.spacing(np.float16(value))``. Values beyond float16's range get the
+    top binade's bound (they round to infinity and fail).
+
+    Parameters
+    ----------
+    values : (...) float
+
+    Returns
+    -------
+    bound : (...) float64
+    """
+    magnitude = np.abs(np.asarray(values, dtype=np.float64))
+    _, exponent = np.frexp(magnitude)  # magnitude = m * 2**exponent, 0.5 <= m < 1
+    binade = np.where(magnitude < 2.0 ** HALF_MIN_NORMAL_EXP, HALF_MIN_NORMAL_EXP,
+                      np.minimum(exponent - 1, 15))
+    return np.ldexp(0.5, binade - HALF_MANTISSA_BITS)
+
+
+def noise_allowance(manifest: Manifest) -> float:
+    """Float-noise allowance added to the bound: ``1e-6 * m``.
+
+    ``m`` is the largest coordinate magnitude in the manifest's bounds.
+    """
+    extent = np.abs(np.concatenate([manifest.bounds_min, manifest.bounds_max]))
+    return NOISE_RELATIVE * float(extent.max())

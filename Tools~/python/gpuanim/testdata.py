@@ -1,0 +1,106 @@
+"""Bake jobs from Blender-evaluated animations: OBJ frame folders and a job file.
+
+The test assets (``../shared/testdata/<asset>``) hold ``info.json`` and, per clip,
+``<clip>.npz`` with ``positions`` (frames, vertices, 3) float32 sampled over
+``[0, length]`` both ends included, and ``faces`` (triangles, 3). This module writes
+them in the form ``gpuanim-bake`` reads.
+
+Usage::
+
+    python -m gpuanim.testdata ../shared/testdata/Fox /tmp/work --precision rgb24 --layout atlas
+    # prints the job file's path; then: gpuanim-bake JOB --out BUNDLE
+"""
+import argparse
+import json
+from pathlib import Path
+from typing import List, Optional
+
+import numpy as np
+
+# A clip loops when its last frame is its first again, within this fraction of its
+# bounding box's largest extent: the data's evaluators agree within 4e-4 of the box
+# between keyframes, and a clip that does not loop ends several percent away.
+LOOP_MATCH = 1e-3
+
+
+def write_obj(path: Path, vertices: np.ndarray, faces: Optional[np.ndarray] = None) -> None:
+    """An OBJ with float32-exact ``v`` lines and 1-based ``f`` lines.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+    faces : (m, 3) int, optional
+    """
+    lines = ["v %.9g %.9g %.9g" % tuple(v) for v in np.asarray(vertices, np.float32)]
+    if faces is not None:
+        lines += ["f %d %d %d" % tuple(f + 1) for f in faces]
+    Path(path).write_text("\n".join(lines) + "\n")
+
+
+def load_clips(asset_dir: Path) -> List[dict]:
+    """The clips of an asset folder, in ``info.json`` order.
+
+    Returns dicts with ``name``, ``length`` (seconds), ``loop``, ``positions``
+    (frames, vertices, 3) float32 and ``faces``. A looping clip drops its last
+    frame, so its frames cover ``[0, length)`` as the bundle spec wants.
+    """
+    asset_dir = Path(asset_dir)
+    info = json.loads((asset_dir / "info.json").read_text())
+    clips = []
+    for entry in info["clips"]:
+        data = np.load(asset_dir / entry["file"])
+        positions, faces = data["positions"], data["faces"]
+        size = float((positions.max(axis=(0, 1)) - positions.min(axis=(0, 1))).max())
+        loop = len(positions) > 1 and bool(np.abs(positions[0] - positions[-1]).max() <= LOOP_MATCH * size)
+        if loop:
+            positions = positions[:-1]
+        clips.append({"name": entry["name"], "length": float(entry["length"]), "loop": loop,
+                      "positions": positions, "faces": faces})
+    return clips
+
+
+def write_frames(asset_dir: Path, root: Path, clips: Optional[List[dict]] = None) -> List[dict]:
+    """Writes every clip's frames to ``root/frames/<asset>/<clip>/0000.obj ...``.
+
+    Returns the job's clip entries, with ``frames`` relative to ``root``.
+    """
+    asset_dir, root = Path(asset_dir), Path(root)
+    entries = []
+    for clip in clips if clips is not None else load_clips(asset_dir):
+        folder = root / "frames" / asset_dir.name / clip["name"]
+        folder.mkdir(parents=True, exist_ok=True)
+        for f, frame in enumerate(clip["positions"]):
+            write_obj(folder / ("%04d.obj" % f), frame, clip["faces"])
+        entries.append({"name": clip["name"], "length": clip["length"], "loop": clip["loop"],
+                        "frames": folder.relative_to(root).as_posix()})
+    return entries
+
+
+def write_job(root: Path, name: str, entries: List[dict], precision: str = "rgb24",
+              layout: str = "atlas", max_width: int = 2048) -> Path:
+    """Writes ``root/<name>.<precision>.<layout>.<max_width>.job.json`` and returns its path."""
+    path = Path(root) / ("%s.%s.%s.%d.job.json" % (name, precision, layout, max_width))
+    path.write_text(json.dumps({"name": name, "precision": precision, "layout": layout,
+                                "maxWidth": max_width, "clips": entries}, indent=1))
+    return path
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m gpuanim.testdata",
+                                     description="Write a bake job (OBJ frames + job file) for a test asset.")
+    parser.add_argument("asset", type=Path, help="asset folder with info.json and <clip>.npz")
+    parser.add_argument("root", type=Path, help="folder for the frames and the job file")
+    parser.add_argument("--precision", default="rgb24", choices=["rgb24", "rgb24-axis", "rgb24x2", "half"])
+    parser.add_argument("--layout", default="atlas", choices=["per-clip", "atlas"])
+    parser.add_argument("--max-width", type=int, default=2048)
+    args = parser.parse_args(argv)
+    if not (args.asset / "info.json").is_file():
+        parser.exit(2, "gpuanim.testdata: error: %s: no info.json; pass an asset folder of the test data\n" % args.asset)
+    args.root.mkdir(parents=True, exist_ok=True)
+    entries = write_frames(args.asset, args.root)
+    print(write_job(args.root, args.asset.name, entries, args.precision, args.layout, args.max_width))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,135 @@
+"""Acceptance test on real animation: bake with gpuanim-bake, then check.
+
+The real assets (``<repo>/../shared/testdata``) are written out as OBJ frames,
+baked by the offline C# command (``<repo>/.build/bin/gpuanim-bake``, or the
+path in ``GPUANIM_BAKE``) in every precision and layout, and checked. Skips
+when the command or the data is absent.
+"""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gpuanim.check import check_bundle
+from gpuanim.reference import load_reference
+from gpuanim.testdata import load_clips, write_frames, write_job
+
+REPO_ROOT = Path(__file__).resolve().parents[3]  # tests -> python -> Tools~ -> repo
+BAKE = Path(os.environ.get("GPUANIM_BAKE") or REPO_ROOT / ".build" / "bin" / "gpuanim-bake")
+TESTDATA = REPO_ROOT.parent / "shared" / "testdata"
+ASSETS = ["Fox", "RiggedFigure", "greenman", "SimpleSkin", "AnimatedMorphCube"]
+PRECISIONS = ["rgb24", "rgb24-axis", "rgb24x2", "half"]
+LAYOUTS = ["per-clip", "atlas"]
+INSTALLED = Path(sys.executable).parent / "gpuanim-check"
+
+# Reference OBJs hold the input text byte for byte and it is float32-exact, so
+# they equal the npz positions up to float32 parsing, far below this (relative).
+REFERENCE_MATCH = 1e-6
+
+pytestmark = [
+    pytest.mark.skipif(not BAKE.is_file(),
+                       reason=f"{BAKE} is missing: run .ci/setup to build gpuanim-bake"),
+    pytest.mark.skipif(not TESTDATA.is_dir(),
+                       reason=f"no real test data at {TESTDATA} (../shared/testdata)"),
+]
+
+
+class Asset:
+    """One test asset's clips, written as OBJ frames under ``root``."""
+
+    def __init__(self, name: str, root: Path):
+        self.name = name
+        self.clips = load_clips(TESTDATA / name)
+        for clip, entry in zip(self.clips, write_frames(TESTDATA / name, root, self.clips)):
+            clip["frames"] = entry["frames"]
+
+
+class Baker:
+    """Bakes assets with gpuanim-bake, each combination once per session."""
+
+    def __init__(self, root: Path):
+        self.root, self.assets, self.bundles = root, {}, {}
+
+    def asset(self, name: str) -> Asset:
+        if name not in self.assets:
+            self.assets[name] = Asset(name, self.root)
+        return self.assets[name]
+
+    def job(self, asset: str, precision: str, layout: str, max_width: int = 2048) -> Path:
+        clips = [{k: c[k] for k in ("name", "length", "loop", "frames")}
+                 for c in self.asset(asset).clips]
+        return write_job(self.root, asset, clips, precision, layout, max_width)
+
+    def bake(self, asset: str, precision: str, layout: str, max_width: int = 2048) -> Path:
+        key = (asset, precision, layout, max_width)
+        if key not in self.bundles:
+            job = self.job(*key)
+            out = self.root / "out" / job.name[:-len(".job.json")]  # the bundle folder
+            result = run_bake(job, out)
+            assert result.returncode == 0, f"gpuanim-bake failed on {job}:\n{result.stderr}"
+            self.bundles[key] = out
+        return self.bundles[key]
+
+
+def run_bake(job: Path, out: Path) -> subprocess.CompletedProcess:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    return subprocess.run([str(BAKE), str(job), "--out", str(out)], capture_output=True,
+                          text=True, timeout=300)
+
+
+@pytest.fixture(scope="session")
+def baker(tmp_path_factory):
+    return Baker(tmp_path_factory.mktemp("real"))
+
+
+@pytest.mark.parametrize("layout", LAYOUTS)
+@pytest.mark.parametrize("precision", PRECISIONS)
+@pytest.mark.parametrize("asset", ASSETS)
+def test_bake_and_check(baker, asset, precision, layout):
+    report = check_bundle(baker.bake(asset, precision, layout))
+    m = report.manifest
+    clips = baker.asset(asset).clips
+    assert (m.name, m.precision, m.layout) == (asset, precision, layout)
+    assert [(c.name, c.frames, c.loop) for c in m.clips] == \
+        [(c["name"], len(c["positions"]), c["loop"]) for c in clips]
+    for clip in report.clips:
+        assert clip.passed, f"{asset}/{clip.name}: error beyond bound at {clip.worst}"
+        assert clip.max_error.max() <= clip.bound + clip.allowance
+    # Bounds over every frame of every clip, float32-exact.
+    stacked = np.concatenate([c["positions"].reshape(-1, 3) for c in clips])
+    assert m.bounds_min == tuple(stacked.min(axis=0).astype(float))
+    assert m.bounds_max == tuple(stacked.max(axis=0).astype(float))
+    # The bundle's reference frames are the input frames, copied byte for byte.
+    for clip, expected in zip(m.clips, clips):
+        copied = m.folder / clip.reference
+        for source in sorted((baker.root / expected["frames"]).iterdir()):
+            assert (copied / source.name).read_bytes() == source.read_bytes(), source.name
+        reference = load_reference(m, clip)
+        scale = np.abs(expected["positions"]).max()
+        assert np.abs(reference - expected["positions"]).max() <= REFERENCE_MATCH * scale
+
+
+def test_wrapped_atlas_decodes_the_same(baker):
+    wide = check_bundle(baker.bake("Fox", "rgb24", "atlas", 2048))
+    narrow = check_bundle(baker.bake("Fox", "rgb24", "atlas", 512))
+    m = narrow.manifest
+    assert [c.rows_per_frame for c in m.clips] == [4, 4, 4]
+    assert m.maps[0].width == 432  # ceil(1728 / 4)
+    for a, b in zip(wide.clips, narrow.clips):
+        assert b.passed and b.frames == a.frames
+        np.testing.assert_allclose(b.max_error, a.max_error, rtol=1e-12)
+
+
+def test_cli_table_on_a_real_bundle(baker, run_cli):
+    bundle = baker.bake("Fox", "rgb24", "atlas")
+    command = [str(INSTALLED)] if INSTALLED.exists() else None
+    result = run_cli(bundle, command=command)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0].startswith("bundle Fox (") and "precision rgb24, layout atlas" in lines[0]
+    assert [line.split()[0] for line in lines[2:5]] == ["Run", "Survey", "Walk"]
+    assert all(line.endswith("PASS") for line in lines[2:5])
