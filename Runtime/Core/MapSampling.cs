@@ -19,14 +19,4 @@ namespace GPUAnimBaker
         public static MapFilter Filter(Precision precision, int rowsPerFrame) =>
             rowsPerFrame == 1 && precision != Precision.Rgb24x2 ? MapFilter.Bilinear : MapFilter.Point;
     }
-
-    /// <summary>Material property names shared by the shaders, the baker and the docs.</summary>
-    public static class ShaderPropertyNames
-    {
-        /// <summary>offset xyz and uniform scale w (1 in per-axis modes).</summary>
-        public const string SamplerParams = "_SamplerParams";
-
-        /// <summary>Per-axis scale xyz, for rgb24-axis and rgb24x2.</summary>
-        public const string SamplerScale = "_SamplerScale";
-    }
 }

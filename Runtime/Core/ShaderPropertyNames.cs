@@ -1,0 +1,39 @@
+namespace GPUAnimBaker
+{
+    /// <summary>
+    /// Material property names shared by the shaders, the baker, the inspector and the docs
+    /// (Documentation~/bundle-format.md, "Material properties").
+    /// </summary>
+    public static class ShaderPropertyNames
+    {
+        /// <summary>Position map (the high bytes in rgb24x2).</summary>
+        public const string AnimMap = "_AnimMap";
+
+        /// <summary>Low-byte map of rgb24x2.</summary>
+        public const string AnimMapLow = "_AnimMapLow";
+
+        /// <summary>offset xyz and uniform scale w (1 in per-axis modes).</summary>
+        public const string SamplerParams = "_SamplerParams";
+
+        /// <summary>Per-axis scale xyz, for rgb24-axis and rgb24x2.</summary>
+        public const string SamplerScale = "_SamplerScale";
+
+        /// <summary>The clip played: (firstRow, frames, rowsPerFrame, 1 if its frames were sampled as a loop else 0).</summary>
+        public const string AnimClip = "_AnimClip";
+
+        /// <summary>Length in seconds of the clip played.</summary>
+        public const string AnimLength = "_AnimLength";
+    }
+
+    /// <summary>Shader keywords a bake decides (the inspector sets the others).</summary>
+    public static class ShaderKeywords
+    {
+        static readonly string[] Precisions = { "_PRECISION_RGB24", "_PRECISION_RGB24_AXIS", "_PRECISION_RGB24X2", "_PRECISION_HALF" };
+
+        /// <summary>The keyword of a precision mode; exactly one is enabled on a material.</summary>
+        public static string Of(Precision precision) => Precisions[(int)precision];
+
+        /// <summary>Every precision keyword, in <see cref="Precision"/> order.</summary>
+        public static string[] AllPrecisions => (string[])Precisions.Clone();
+    }
+}
