@@ -26,6 +26,9 @@ IMPORTERS = {
     ".shader": "ShaderImporter:\n  externalObjects: {}\n  defaultTextures: []\n  nonModifiableTextures: []\n"
                "  userData: \n  assetBundleName: \n  assetBundleVariant: \n",
 }
+# Shader includes: the importer differs between Unity versions (none in 2019.4,
+# ShaderIncludeImporter later), so their .meta holds the GUID alone and Unity uses defaults.
+IMPORTERS[".hlsl"] = IMPORTERS[".cginc"] = ""
 FOLDER = "folderAsset: yes\nDefaultImporter:\n  externalObjects: {}\n  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
 
 

@@ -100,7 +100,8 @@ namespace GPUAnimBaker.Tests
         public void Filter_BilinearOnlyForAdjacentRowsOfOneByteMaps()
         {
             Assert.AreEqual(MapFilter.Bilinear, MapSampling.Filter(Precision.Rgb24, 1));
-            Assert.AreEqual(MapFilter.Bilinear, MapSampling.Filter(Precision.Half, 1));
+            Assert.AreEqual(MapFilter.Bilinear, MapSampling.Filter(Precision.Rgb24Axis, 1));
+            Assert.AreEqual(MapFilter.Point, MapSampling.Filter(Precision.Half, 1));
             Assert.AreEqual(MapFilter.Point, MapSampling.Filter(Precision.Rgb24, 4));
             Assert.AreEqual(MapFilter.Point, MapSampling.Filter(Precision.Rgb24x2, 1));
         }

@@ -36,3 +36,14 @@ def run_cli():
         return subprocess.run(command + [str(a) for a in args], capture_output=True,
                               text=True, env=env, timeout=120)
     return run
+
+
+# Figures tests measure (variant counts, errors) for the closing summary of the run.
+MEASUREMENTS = []
+
+
+def pytest_terminal_summary(terminalreporter):
+    if MEASUREMENTS:
+        terminalreporter.section("measured")
+        for line in MEASUREMENTS:
+            terminalreporter.write_line(line)

@@ -1,0 +1,223 @@
+// GPU Anim Baker: decode of baked vertex animation maps.
+//
+// Pure HLSL: no Unity include, no uniforms, no keywords. Everything comes in as
+// arguments, so the same functions serve the Built-in RP and URP shaders, Shader
+// Graph custom functions and compute shaders. The bundle format it decodes is
+// Documentation~/bundle-format.md; the names here follow it.
+//
+// Maps are sampled as linear data with tex2Dlod; the vertex id comes from the mesh (UV3.x),
+// not from a system-value semantic, and no texture array is used:
+// it runs on shader model 3.0 and OpenGL ES.
+
+#ifndef GPUANIMBAKER_DECODE_HLSL
+#define GPUANIMBAKER_DECODE_HLSL
+
+// Play modes: how play time maps to clip time.
+#define GPUANIM_PLAY_LOOP 0
+#define GPUANIM_PLAY_ONCE 1
+#define GPUANIM_PLAY_PINGPONG 2
+
+// Precision modes (bundle-format.md, "Precision modes and decoding").
+#define GPUANIM_PRECISION_RGB24 0
+#define GPUANIM_PRECISION_RGB24_AXIS 1
+#define GPUANIM_PRECISION_RGB24X2 2
+#define GPUANIM_PRECISION_HALF 3
+
+// Display modes: the normal pose and the afterimage looks.
+#define GPUANIM_DISPLAY_NORMAL 0
+#define GPUANIM_DISPLAY_TRAIL 1
+#define GPUANIM_DISPLAY_TRAIL_SKIP 2
+#define GPUANIM_DISPLAY_MOTION_BLUR 3
+#define GPUANIM_DISPLAY_TRAIL_DRIFT 4
+#define GPUANIM_DISPLAY_TRAIL_SKIP_DRIFT 5
+
+// The two frames around a clip time and the weight of the second.
+struct GPUAnimFrames
+{
+    float frame0;
+    float frame1;
+    float weight;
+};
+
+// One copy of an afterimage trail: the play time it shows, its alpha and offset.
+struct GPUAnimCopy
+{
+    float time;
+    float alpha;
+    float3 offset;
+};
+
+// Clip time in [0, length] for a play time in seconds (loop: [0, length)).
+float GPUAnimClipTime(float time, float length, int playMode)
+{
+    if (playMode == GPUANIM_PLAY_ONCE)
+        return clamp(time, 0.0, length);
+    if (playMode == GPUANIM_PLAY_PINGPONG)
+    {
+        float phase = time / (2.0 * length);
+        phase -= floor(phase);
+        return (1.0 - abs(2.0 * phase - 1.0)) * length;
+    }
+    float cycle = time / length;
+    return (cycle - floor(cycle)) * length;
+}
+
+// The frames of a clip around a clip time. clip = (firstRow, frames, rowsPerFrame, loop).
+// A clip sampled as a loop covers [0, length) and blends its last frame into frame 0;
+// one sampled as not looping has its final pose as its last frame.
+GPUAnimFrames GPUAnimFramesAt(float clipTime, float length, float4 clip)
+{
+    float frames = clip.y;
+    bool loopSampled = clip.w > 0.5;
+    float intervals = loopSampled ? frames : max(frames - 1.0, 1.0);
+    float position = clipTime / length * intervals;
+    // A time within a thousandth of a frame of a sample shows that sample exactly: float
+    // rounding would otherwise blend in 1/256 of a neighbour (the filter-weight precision).
+    float nearest = floor(position + 0.5);
+    position = abs(position - nearest) < 1e-3 ? nearest : position;
+    GPUAnimFrames result;
+    if (loopSampled)
+    {
+        float whole = floor(position);
+        result.weight = position - whole;
+        result.frame0 = whole >= frames ? whole - frames : whole;
+        result.frame1 = result.frame0 + 1.0 >= frames ? 0.0 : result.frame0 + 1.0;
+    }
+    else
+    {
+        result.frame0 = min(floor(position), max(frames - 2.0, 0.0));
+        result.weight = saturate(position - result.frame0);
+        result.frame1 = min(result.frame0 + 1.0, frames - 1.0);
+    }
+    return result;
+}
+
+// Texel-centre UV of a vertex in a frame row (plus a row fraction for hardware blending).
+// texelSize = (1 / width, 1 / height, width, height), as Unity's _TexelSize.
+float2 GPUAnimTexelUV(float vertexId, float frame, float rowFraction, float4 clip, float4 texelSize)
+{
+    float rowInFrame = floor((vertexId + 0.5) * texelSize.x);
+    float x = vertexId - rowInFrame * texelSize.z;
+    float row = clip.x + frame * clip.z + rowInFrame;
+    return float2((x + 0.5) * texelSize.x, (row + 0.5 + rowFraction) * texelSize.y);
+}
+
+// Lerp that returns a exactly at w = 0 and b exactly at w = 1.
+float3 GPUAnimLerp(float3 a, float3 b, float w)
+{
+    return a * (1.0 - w) + b * w;
+}
+
+// Stored values (0..1 per channel; the high and low map values for rgb24x2) to model space.
+// samplerParams = (offset xyz, uniform scale w); samplerScale = (per-axis scale xyz, 0).
+float3 GPUAnimDecodePosition(float3 stored, float3 storedLow, float4 samplerParams, float4 samplerScale, int precision)
+{
+    if (precision == GPUANIM_PRECISION_HALF)
+        return stored;
+    if (precision == GPUANIM_PRECISION_RGB24)
+        return stored * samplerParams.w + samplerParams.xyz;
+    if (precision == GPUANIM_PRECISION_RGB24X2)
+        stored = (stored * 65280.0 + storedLow * 255.0) / 65535.0;
+    return stored * samplerScale.xyz + samplerParams.xyz;
+}
+
+// Whether one bilinear fetch can blend the two frames: adjacent rows of one clip in one
+// 8-bit map (the baker filters exactly those maps bilinearly; rgb24x2's split bytes do not
+// interpolate, and half maps are point-sampled).
+bool GPUAnimCanBlendInHardware(GPUAnimFrames frames, float4 clip, int precision)
+{
+    return (precision == GPUANIM_PRECISION_RGB24 || precision == GPUANIM_PRECISION_RGB24_AXIS)
+        && clip.z == 1.0 && frames.frame1 == frames.frame0 + 1.0;
+}
+
+// Position of a vertex between two frames, in model space. mapLow is read only in rgb24x2.
+// hardwareBlend: use one bilinear fetch where GPUAnimCanBlendInHardware allows it (the map
+// must then be bilinear-filtered); otherwise two point samples at texel centres and a lerp.
+float3 GPUAnimSamplePosition(sampler2D map, sampler2D mapLow, float4 texelSize, float vertexId,
+    GPUAnimFrames frames, float4 clip, float4 samplerParams, float4 samplerScale, int precision, bool hardwareBlend)
+{
+    if (hardwareBlend && GPUAnimCanBlendInHardware(frames, clip, precision))
+    {
+        float2 uv = GPUAnimTexelUV(vertexId, frames.frame0, frames.weight, clip, texelSize);
+        return GPUAnimDecodePosition(tex2Dlod(map, float4(uv, 0.0, 0.0)).rgb, 0.0, samplerParams, samplerScale, precision);
+    }
+    float4 uv0 = float4(GPUAnimTexelUV(vertexId, frames.frame0, 0.0, clip, texelSize), 0.0, 0.0);
+    float4 uv1 = float4(GPUAnimTexelUV(vertexId, frames.frame1, 0.0, clip, texelSize), 0.0, 0.0);
+    float3 stored = GPUAnimLerp(tex2Dlod(map, uv0).rgb, tex2Dlod(map, uv1).rgb, frames.weight);
+    float3 storedLow = 0.0;
+    if (precision == GPUANIM_PRECISION_RGB24X2)
+        storedLow = GPUAnimLerp(tex2Dlod(mapLow, uv0).rgb, tex2Dlod(mapLow, uv1).rgb, frames.weight);
+    return GPUAnimDecodePosition(stored, storedLow, samplerParams, samplerScale, precision);
+}
+
+// Copy copyIndex (0 = the live pose) of an afterimage trail of copyCount copies at play time
+// `time`. Trails: copy k shows time - k * animStep with alpha 1 - k * fadeStep; the drifting
+// looks add an offset of k * offsetStep. The frame-skipping looks quantize each copy's time
+// down to a multiple of animStep, so copies jump from pose to pose. Motion blur divides the
+// alpha of copy k by (copyCount - k), so copies drawn oldest first average out evenly.
+// The normal look hides every copy but the live one.
+GPUAnimCopy GPUAnimAfterimage(float copyIndex, float copyCount, float time, float fadeStep, float animStep,
+    float3 offsetStep, int displayMode)
+{
+    GPUAnimCopy copy;
+    float k = copyIndex;
+    copy.time = time - k * animStep;
+    copy.alpha = saturate(1.0 - k * fadeStep);
+    copy.offset = 0.0;
+    bool skip = displayMode == GPUANIM_DISPLAY_TRAIL_SKIP || displayMode == GPUANIM_DISPLAY_TRAIL_SKIP_DRIFT;
+    if (skip && k > 0.0 && animStep > 0.0)
+        copy.time = floor(copy.time / animStep) * animStep;
+    if (displayMode == GPUANIM_DISPLAY_TRAIL_DRIFT || displayMode == GPUANIM_DISPLAY_TRAIL_SKIP_DRIFT)
+        copy.offset = k * offsetStep;
+    if (displayMode == GPUANIM_DISPLAY_MOTION_BLUR)
+        copy.alpha /= max(copyCount - k, 1.0);
+    if (displayMode == GPUANIM_DISPLAY_NORMAL)
+    {
+        copy.time = time;
+        copy.alpha = k > 0.0 ? 0.0 : 1.0;
+    }
+    return copy;
+}
+
+// Fade-in / fade-out alpha at time `now`, from the start time, the end time (negative: not
+// ended) and the two durations. The CPU writes start and end once; nothing per frame.
+float GPUAnimFadeAlpha(float now, float startTime, float endTime, float fadeIn, float fadeOut)
+{
+    float alpha = fadeIn > 0.0 ? saturate((now - startTime) / fadeIn) : (now >= startTime ? 1.0 : 0.0);
+    if (endTime >= 0.0)
+        alpha *= fadeOut > 0.0 ? 1.0 - saturate((now - endTime) / fadeOut) : (now < endTime ? 1.0 : 0.0);
+    return alpha;
+}
+
+// Play time in animation seconds: animTime = (startTime, timeOffset, speed, endTime).
+float GPUAnimPlayTime(float now, float4 animTime)
+{
+    return (now - animTime.x) * animTime.z + animTime.y;
+}
+
+// An animated vertex: model-space position and alpha (fade x afterimage copy).
+struct GPUAnimVertex
+{
+    float3 positionOS;
+    float alpha;
+};
+
+// The whole decode of one vertex. uv3 = (vertex id, copy index) from the mesh's UV3.
+// afterimage = (copyCount, fadeStep, animStep, unused); fade = (fadeIn, fadeOut) seconds.
+GPUAnimVertex GPUAnimAnimate(sampler2D map, sampler2D mapLow, float4 texelSize, float2 uv3, float now,
+    float4 animTime, float4 clip, float length, float4 samplerParams, float4 samplerScale,
+    float4 afterimage, float3 offsetStep, float2 fade, bool hardwareBlend,
+    int playMode, int displayMode, int precision)
+{
+    float playTime = GPUAnimPlayTime(now, animTime);
+    GPUAnimCopy copy = GPUAnimAfterimage(uv3.y, afterimage.x, playTime, afterimage.y, afterimage.z, offsetStep, displayMode);
+    float clipTime = GPUAnimClipTime(copy.time, length, playMode);
+    GPUAnimFrames frames = GPUAnimFramesAt(clipTime, length, clip);
+    GPUAnimVertex result;
+    result.positionOS = GPUAnimSamplePosition(map, mapLow, texelSize, uv3.x, frames, clip,
+        samplerParams, samplerScale, precision, hardwareBlend) + copy.offset;
+    result.alpha = copy.alpha * GPUAnimFadeAlpha(now, animTime.x, animTime.w, fade.x, fade.y);
+    return result;
+}
+
+#endif // GPUANIMBAKER_DECODE_HLSL

@@ -1,0 +1,122 @@
+// GPU Anim Baker: Built-in RP passes of GPUAnimBaker/Unlit (forward and shadow caster).
+
+#ifndef GPUANIMBAKER_UNLIT_BUILTIN_CGINC
+#define GPUANIMBAKER_UNLIT_BUILTIN_CGINC
+
+#include "UnityCG.cginc"
+#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimKeywords.hlsl"
+
+sampler2D _MainTex;
+float4 _MainTex_ST;
+float4 _Color;
+sampler2D _AnimMap;
+float4 _AnimMap_TexelSize;
+sampler2D _AnimMapLow;
+float4 _SamplerParams;
+float4 _SamplerScale;
+float4 _AnimClip;
+float _AnimLength;
+float _HardwareBlend;
+float _CopyCount;
+float _FadeStep;
+float _AnimStep;
+float4 _OffsetStep;
+float _FadeIn;
+float _FadeOut;
+
+// Per instance: (start time, time offset, speed, end time); a material value without instancing.
+UNITY_INSTANCING_BUFFER_START(GPUAnimInstance)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTime)
+UNITY_INSTANCING_BUFFER_END(GPUAnimInstance)
+
+struct GPUAnimAttributes
+{
+    float2 uv : TEXCOORD0;
+    float2 uv3 : TEXCOORD2; // x: vertex id, y: afterimage copy index
+    UNITY_VERTEX_INPUT_INSTANCE_ID
+};
+
+GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
+{
+    float4 animTime = UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, _AnimTime);
+    return GPUAnimAnimate(_AnimMap, _AnimMapLow, _AnimMap_TexelSize, uv3, _Time.y, animTime,
+        _AnimClip, _AnimLength, _SamplerParams, _SamplerScale,
+        float4(_CopyCount, _FadeStep, _AnimStep, 0.0), _OffsetStep.xyz, float2(_FadeIn, _FadeOut),
+        _HardwareBlend > 0.5, GPUANIM_PLAY_MODE, GPUANIM_DISPLAY_MODE, GPUANIM_PRECISION);
+}
+
+// Forward
+
+struct GPUAnimVaryings
+{
+    float4 positionCS : SV_POSITION;
+    float2 uv : TEXCOORD0;
+    float alpha : TEXCOORD1;
+    UNITY_FOG_COORDS(2)
+    UNITY_VERTEX_OUTPUT_STEREO
+};
+
+GPUAnimVaryings GPUAnimVert(GPUAnimAttributes input)
+{
+    GPUAnimVaryings output;
+    UNITY_SETUP_INSTANCE_ID(input);
+    UNITY_INITIALIZE_OUTPUT(GPUAnimVaryings, output);
+    UNITY_INITIALIZE_VERTEX_OUTPUT_STEREO(output);
+    GPUAnimVertex anim = GPUAnimAnimateVertex(input.uv3);
+    output.positionCS = UnityObjectToClipPos(float4(anim.positionOS, 1.0));
+    output.uv = TRANSFORM_TEX(input.uv, _MainTex);
+    output.alpha = anim.alpha;
+    UNITY_TRANSFER_FOG(output, output.positionCS);
+    return output;
+}
+
+float4 GPUAnimFrag(GPUAnimVaryings input) : SV_Target
+{
+    float4 color = GPUAnimBlendColor(tex2D(_MainTex, input.uv) * _Color, input.alpha);
+#if defined(_BLEND_ADDITIVE)
+    UNITY_APPLY_FOG_COLOR(input.fogCoord, color, float4(0, 0, 0, 0));
+#else
+    UNITY_APPLY_FOG(input.fogCoord, color);
+#endif
+    return color;
+}
+
+// Shadow caster: the animated pose casts the shadow (no T-pose); copies fainter than half
+// do not cast one.
+
+struct GPUAnimShadowInput
+{
+    float4 vertex;
+    float3 normal;
+};
+
+struct GPUAnimShadowVaryings
+{
+    V2F_SHADOW_CASTER;
+    float alpha : TEXCOORD1;
+    UNITY_VERTEX_OUTPUT_STEREO
+};
+
+GPUAnimShadowVaryings GPUAnimShadowVert(GPUAnimAttributes input)
+{
+    GPUAnimShadowVaryings o;
+    UNITY_SETUP_INSTANCE_ID(input);
+    UNITY_INITIALIZE_OUTPUT(GPUAnimShadowVaryings, o);
+    UNITY_INITIALIZE_VERTEX_OUTPUT_STEREO(o);
+    GPUAnimVertex anim = GPUAnimAnimateVertex(input.uv3);
+    // The baked mesh keeps no normals: depth bias only, no normal offset.
+    GPUAnimShadowInput v;
+    v.vertex = float4(anim.positionOS, 1.0);
+    v.normal = float3(0.0, 0.0, 0.0);
+    TRANSFER_SHADOW_CASTER_NORMALOFFSET(o)
+    o.alpha = anim.alpha;
+    return o;
+}
+
+float4 GPUAnimShadowFrag(GPUAnimShadowVaryings i) : SV_Target
+{
+    clip(i.alpha - 0.5);
+    SHADOW_CASTER_FRAGMENT(i)
+}
+
+#endif // GPUANIMBAKER_UNLIT_BUILTIN_CGINC

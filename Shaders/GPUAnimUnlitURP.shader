@@ -1,0 +1,108 @@
+// GPU Anim Baker: unlit vertex-animation shader for the Universal Render Pipeline (URP 7+).
+// Every material property the shader code reads sits in UnityPerMaterial (GPUAnimUnlitURPInput.hlsl),
+// the same in every pass, so the SRP Batcher can batch it.
+Shader "GPUAnimBaker/URP/Unlit"
+{
+    Properties
+    {
+        _MainTex ("Color Texture", 2D) = "white" {}
+        _Color ("Color", Color) = (1, 1, 1, 1)
+
+        [NoScaleOffset] _AnimMap ("Anim Map", 2D) = "black" {}
+        [NoScaleOffset] _AnimMapLow ("Anim Map (low bytes)", 2D) = "black" {}
+        _SamplerParams ("Sampler Params (offset xyz, scale w)", Vector) = (0, 0, 0, 1)
+        _SamplerScale ("Sampler Scale (xyz)", Vector) = (1, 1, 1, 0)
+        _AnimClip ("Anim Clip (first row, frames, rows per frame, loop)", Vector) = (0, 1, 1, 1)
+        _AnimLength ("Anim Length", Float) = 1
+        _AnimTime ("Anim Time (start, offset, speed, end)", Vector) = (0, 0, 1, -1)
+        [Toggle] _HardwareBlend ("Hardware Frame Blend", Float) = 1
+
+        _CopyCount ("Copy Count", Float) = 1
+        _FadeStep ("Fade Step", Float) = 0.2
+        _AnimStep ("Anim Step", Float) = 0.1
+        _OffsetStep ("Offset Step", Vector) = (0, 0, 0, 0)
+        _FadeIn ("Fade In", Float) = 0
+        _FadeOut ("Fade Out", Float) = 0
+
+        [Enum(UnityEngine.Rendering.BlendMode)] _SrcBlend ("Src Blend", Float) = 1
+        [Enum(UnityEngine.Rendering.BlendMode)] _DstBlend ("Dst Blend", Float) = 0
+        [Enum(Off, 0, On, 1)] _ZWrite ("ZWrite", Float) = 1
+        [Enum(UnityEngine.Rendering.CullMode)] _Cull ("Cull", Float) = 2
+        _ColorMask ("Channel Mask", Float) = 15
+    }
+
+    SubShader
+    {
+        Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "Opaque" "Queue" = "Geometry" "IgnoreProjector" = "True" }
+        LOD 100
+
+        Pass
+        {
+            Name "Unlit"
+            Tags { "LightMode" = "UniversalForward" }
+            Blend [_SrcBlend] [_DstBlend]
+            ZWrite [_ZWrite]
+            Cull [_Cull]
+            ColorMask [_ColorMask]
+
+            HLSLPROGRAM
+            #pragma target 3.0
+            #pragma vertex GPUAnimVert
+            #pragma fragment GPUAnimFrag
+            #pragma multi_compile_instancing
+            #pragma multi_compile_fog
+            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma shader_feature_local _BLEND_OPAQUE _BLEND_ALPHA _BLEND_ADDITIVE
+            #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPForwardPass.hlsl"
+            ENDHLSL
+        }
+
+        Pass
+        {
+            Name "ShadowCaster"
+            Tags { "LightMode" = "ShadowCaster" }
+            ZWrite On
+            ZTest LEqual
+            ColorMask 0
+            Cull [_Cull]
+
+            HLSLPROGRAM
+            #pragma target 3.0
+            #pragma vertex GPUAnimShadowVert
+            #pragma fragment GPUAnimDepthFrag
+            #pragma multi_compile_instancing
+            #pragma multi_compile _ _CASTING_PUNCTUAL_LIGHT_SHADOW
+            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthPass.hlsl"
+            ENDHLSL
+        }
+
+        Pass
+        {
+            Name "DepthOnly"
+            Tags { "LightMode" = "DepthOnly" }
+            ZWrite On
+            ColorMask 0
+            Cull [_Cull]
+
+            HLSLPROGRAM
+            #pragma target 3.0
+            #pragma vertex GPUAnimDepthVert
+            #pragma fragment GPUAnimDepthFrag
+            #pragma multi_compile_instancing
+            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthPass.hlsl"
+            ENDHLSL
+        }
+    }
+    FallBack Off
+}

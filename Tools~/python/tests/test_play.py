@@ -1,0 +1,291 @@
+"""The shaders' vertex stage, executed on llvmpipe over maps baked from real animations,
+against Blender's frames: frame times, in-between times, play modes, afterimage copies,
+instancing, fades and every pass."""
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gpuanim.decode import decode_clip, quantization_bound
+from gpuanim.maps import load_maps
+from gpuanim.play import Afterimage, Instance, Player
+from gpuanim.shaders import Compiler
+from gpuanim.testdata import load_clips, write_frames, write_job
+from test_real_bundles import BAKE, TESTDATA, run_bake
+
+# Float32 decoding and timing on the GPU: the spec's allowance is 1e-6 of the largest
+# coordinate; the vertex stage also turns time into a frame weight in float32, which moves
+# a frame-time sample by about 1e-6 of a frame's motion. 1e-5 covers both with margin.
+GPU_NOISE = 1e-5
+# llvmpipe filters RGB8 with 8-bit weights and rounds the result to 1/255 (TOOLCHAIN.md):
+# a hardware-blended fetch may differ from exact maths by up to 1.6 steps of 1/255.
+LLVMPIPE_FILTER_STEPS = 1.6
+
+ASSETS = ["Fox", "greenman"]
+PRECISIONS = ["rgb24", "rgb24-axis", "rgb24x2", "half"]
+
+pytestmark = [
+    pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslang is not installed; run bash .ci/setup"),
+    pytest.mark.skipif(not BAKE.is_file(), reason=f"{BAKE} is missing: run .ci/setup to build gpuanim-bake"),
+    pytest.mark.skipif(not TESTDATA.is_dir(), reason=f"no real test data at {TESTDATA} (../shared/testdata)"),
+]
+
+
+class Bundles:
+    """Atlas bundles of the real assets, baked once per session: all frames, or every other one."""
+
+    def __init__(self, root: Path):
+        self.root, self.bundles, self.clips, self.jobs = root, {}, {}, {}
+        self.compiler = Compiler(root / "shaders")
+
+    def reference(self, asset: str):
+        if asset not in self.clips:
+            self.clips[asset] = load_clips(TESTDATA / asset)
+        return self.clips[asset]
+
+    def entries(self, asset: str, every_other: bool):
+        """The job's clip entries, frames written on first use."""
+        key = (asset, every_other)
+        if key not in self.jobs:
+            clips = self.reference(asset)
+            if every_other:
+                clips = [half_rate(c) for c in clips if len(c["positions"]) >= 5]
+            self.jobs[key] = write_frames(TESTDATA / asset, self.root / ("half-rate" if every_other else "full"), clips)
+        return self.jobs[key]
+
+    def bake(self, asset: str, precision: str, every_other: bool = False) -> Path:
+        key = (asset, precision, every_other)
+        if key not in self.bundles:
+            folder = self.root / ("half-rate" if every_other else "full")
+            job = write_job(folder, asset, self.entries(asset, every_other), precision, "atlas")
+            out = folder / "bundles" / ("%s-%s" % (asset, precision))
+            result = run_bake(job, out)
+            assert result.returncode == 0, result.stderr
+            self.bundles[key] = out
+        return self.bundles[key]
+
+
+def half_rate(clip):
+    """Every other frame of a clip, as a non-looping clip ending on a kept frame.
+
+    The full clip's frames are uniform over [0, length] (or [0, length) when it loops);
+    the kept frames 0, 2, ..., 2m span 2m of its steps.
+    """
+    positions = clip["positions"]
+    intervals = len(positions) if clip["loop"] else len(positions) - 1
+    step = clip["length"] / intervals
+    last = 2 * ((len(positions) - 1) // 2)
+    return {"name": clip["name"], "length": last * step, "loop": False,
+            "positions": positions[:last + 1:2], "faces": clip["faces"], "full": positions[:last + 1], "step": step}
+
+
+@pytest.fixture(scope="session")
+def bundles(tmp_path_factory):
+    return Bundles(tmp_path_factory.mktemp("play"))
+
+
+def frame_times(clip):
+    """Times of a manifest clip's frames."""
+    intervals = clip.frames if clip.loop else max(clip.frames - 1, 1)
+    return np.arange(clip.frames) * clip.length / intervals
+
+
+def allowance(manifest):
+    return GPU_NOISE * max(np.abs(manifest.bounds_min).max(), np.abs(manifest.bounds_max).max())
+
+
+@pytest.mark.parametrize("pipeline", ["builtin", "urp"])
+@pytest.mark.parametrize("precision", PRECISIONS)
+@pytest.mark.parametrize("asset", ASSETS)
+def test_frame_times_decode_within_bound(bundles, asset, precision, pipeline):
+    bundle = bundles.bake(asset, precision)
+    for reference in bundles.reference(asset):
+        player = Player(bundle, reference["name"], pipeline, "loop" if reference["loop"] else "once",
+                        compiler=bundles.compiler)
+        m, clip = player.manifest, player.clip
+        got = player.run(frame_times(clip)).positions[:, 0, 0]
+        expected = reference["positions"].astype(np.float64)
+        error = np.abs(got - expected)
+        limit = quantization_bound(m, expected) + allowance(m)
+        assert (error <= limit).all(), "%s %s: worst %.3g > %.3g" % (
+            asset, clip.name, error.max(), np.broadcast_to(limit, error.shape)[np.unravel_index(error.argmax(), error.shape)])
+
+
+def between_frames(bundles, asset, precision, hardware_blend):
+    """Per clip: (max error, max linear-blend error, bound, extra) at the skipped frames."""
+    bundle = bundles.bake(asset, precision, every_other=True)
+    rows = []
+    for reference in bundles.reference(asset):
+        if len(reference["positions"]) < 5:
+            continue
+        half = half_rate(reference)
+        player = Player(bundle, half["name"], "builtin", "once", hardware_blend=hardware_blend, compiler=bundles.compiler)
+        m = player.manifest
+        full = half["full"].astype(np.float64)
+        odd = np.arange(1, len(full), 2)
+        got = player.run(odd * half["step"]).positions[:, 0, 0]
+        blend = np.abs(0.5 * (full[odd - 1] + full[odd + 1]) - full[odd])
+        # The two baked frames' rounding (half floats: at their own values), blended.
+        bound = np.maximum(quantization_bound(m, full[odd - 1]), quantization_bound(m, full[odd + 1]))
+        extra = 0.0
+        if hardware_blend and m.precision in ("rgb24", "rgb24-axis"):
+            extra = LLVMPIPE_FILTER_STEPS * np.asarray(m.scale) / 255
+        error = np.abs(got - full[odd])
+        ok = (error <= bound + blend + extra + allowance(m)).all()
+        rows.append((half["name"], error.max(), blend.max(), ok))
+    return rows
+
+
+@pytest.mark.parametrize("precision", PRECISIONS)
+@pytest.mark.parametrize("asset", ASSETS)
+def test_between_frames_within_bound_plus_linear_blend(bundles, asset, precision):
+    for name, error, blend, ok in between_frames(bundles, asset, precision, hardware_blend=False):
+        print("%s %s %s: between frames max error %.4g, linear blend %.4g" % (asset, precision, name, error, blend))
+        assert ok, name
+
+
+@pytest.mark.parametrize("precision", ["rgb24", "rgb24-axis"])
+def test_between_frames_hardware_blend(bundles, precision):
+    for name, error, blend, ok in between_frames(bundles, "Fox", precision, hardware_blend=True):
+        assert ok, name
+
+
+@pytest.fixture(scope="module")
+def walk(bundles):
+    """Fox Walk (a looping clip), rgb24: its bundle and decoded frames."""
+    bundle = bundles.bake("Fox", "rgb24")
+    player = Player(bundle, "Walk", "builtin", "loop", compiler=bundles.compiler)
+    decoded = decode_clip(player.manifest, load_maps(player.manifest), player.clip)
+    return bundle, player, decoded
+
+
+def test_loop_at_zero_is_frame_zero_and_continuous_across_the_wrap(bundles, walk):
+    bundle, player, decoded = walk
+    m, clip = player.manifest, player.clip
+    tight = 1e-6 * np.abs(m.bounds_max).max()
+    start = player.run([0.0, clip.length, 3 * clip.length]).positions[:, 0, 0]
+    assert np.abs(start - decoded[0]).max() <= tight, "loop mode at t = 0 is not frame 0"
+    # No blend with the last frame: frame 0 and the half-way pose to the last frame differ.
+    assert np.abs(0.5 * (decoded[0] + decoded[-1]) - decoded[0]).max() > 10 * tight
+    step = clip.length / clip.frames
+    times = clip.length + np.linspace(-step, step, 41)
+    inside = np.linspace(step, 3 * step, 41)
+    jumps = np.abs(np.diff(player.run(times).positions[:, 0, 0], axis=0)).max()
+    interior = np.abs(np.diff(player.run(inside).positions[:, 0, 0], axis=0)).max()
+    assert jumps <= 1.5 * interior + 2 * quantization_bound(m, decoded).max()
+
+
+def test_once_holds_the_final_pose(bundles):
+    bundle = bundles.bake("greenman", "rgb24x2")
+    player = Player(bundle, "2_move", "builtin", "once", compiler=bundles.compiler)
+    m, clip = player.manifest, player.clip
+    assert not clip.loop
+    decoded = decode_clip(m, load_maps(m), clip)
+    got = player.run([clip.length, clip.length + 0.3, 10 * clip.length]).positions[:, 0, 0]
+    assert np.abs(got - decoded[-1]).max() <= 1e-6 * np.abs(m.bounds_max).max()
+    before = player.run([0.5 * clip.length]).positions[0, 0, 0]
+    assert np.abs(before - decoded[-1]).max() > 1e-3
+
+
+def test_pingpong_mirrors(bundles, walk):
+    bundle, _, decoded = walk
+    player = Player(bundle, "Walk", "builtin", "pingpong", compiler=bundles.compiler)
+    length = player.clip.length
+    t = np.array([0.1, 0.23, 0.4, 0.61]) * length
+    forward = player.run(t).positions[:, 0, 0]
+    mirrored = player.run(2 * length - t).positions[:, 0, 0]
+    again = player.run(2 * length + t).positions[:, 0, 0]
+    tight = 1e-5 * np.abs(player.manifest.bounds_max).max()
+    assert np.abs(forward - mirrored).max() <= tight
+    assert np.abs(forward - again).max() <= tight
+    at_length = player.run([length]).positions[0, 0, 0]
+    assert np.abs(at_length - decoded[0]).max() <= tight  # a looping clip's pose at length is frame 0
+
+
+AFTERIMAGE = Afterimage(copies=4, fade_step=0.25, anim_step=0.05, offset_step=(0.1, 0.0, 0.2))
+
+
+@pytest.mark.parametrize("display, drift", [("trail", False), ("trail-drift", True)])
+def test_trail_copy_k_is_the_pose_k_anim_steps_ago(bundles, walk, display, drift):
+    bundle = walk[0]
+    normal = Player(bundle, "Walk", "builtin", "loop", compiler=bundles.compiler)
+    trail = Player(bundle, "Walk", "builtin", "loop", display=display, compiler=bundles.compiler)
+    t = 1.37
+    result = trail.run([t], AFTERIMAGE)
+    k = np.arange(AFTERIMAGE.copies)
+    expected = normal.run(t - k * AFTERIMAGE.anim_step).positions[:, 0, 0]
+    if drift:
+        expected = expected + k[:, None, None] * np.array(AFTERIMAGE.offset_step)
+    assert np.abs(result.positions[0, 0] - expected).max() <= 1e-5 * np.abs(normal.manifest.bounds_max).max()
+    np.testing.assert_allclose(result.alpha[0, 0, :, 0], 1 - k * AFTERIMAGE.fade_step, atol=1e-6)
+
+
+@pytest.mark.parametrize("display, drift", [("trail-skip", False), ("trail-skip-drift", True)])
+def test_skip_trail_quantizes_copy_times_to_anim_steps(bundles, walk, display, drift):
+    bundle = walk[0]
+    normal = Player(bundle, "Walk", "builtin", "loop", compiler=bundles.compiler)
+    skip = Player(bundle, "Walk", "builtin", "loop", display=display, compiler=bundles.compiler)
+    step = AFTERIMAGE.anim_step
+    t = 27.2 * step  # off the grid, and so is t + 0.5 step
+    k = np.arange(AFTERIMAGE.copies)
+    copy_times = np.where(k == 0, t, np.floor((t - k * step) / step) * step)
+    expected = normal.run(copy_times).positions[:, 0, 0]
+    if drift:
+        expected = expected + k[:, None, None] * np.array(AFTERIMAGE.offset_step)
+    got = skip.run([t], AFTERIMAGE).positions[0, 0]
+    assert np.abs(got - expected).max() <= 1e-5 * np.abs(normal.manifest.bounds_max).max()
+    # Within one step the copies hold still, the live pose does not.
+    later = skip.run([t + 0.5 * step], AFTERIMAGE).positions[0, 0]
+    assert np.abs(later[1:] - got[1:]).max() == 0.0 and np.abs(later[0] - got[0]).max() > 0.0
+
+
+def test_motion_blur_and_normal_alpha(bundles, walk):
+    bundle = walk[0]
+    k = np.arange(AFTERIMAGE.copies)
+    blur = Player(bundle, "Walk", "builtin", "loop", display="motion-blur", compiler=bundles.compiler).run([1.0], AFTERIMAGE)
+    np.testing.assert_allclose(blur.alpha[0, 0, :, 0], (1 - k * AFTERIMAGE.fade_step) / (AFTERIMAGE.copies - k), atol=1e-6)
+    normal = Player(bundle, "Walk", "builtin", "loop", compiler=bundles.compiler).run([1.0], AFTERIMAGE)
+    np.testing.assert_array_equal(normal.alpha[0, 0, :, 0], [1, 0, 0, 0])
+
+
+@pytest.mark.parametrize("pipeline", ["builtin", "urp"])
+def test_two_instances_with_different_time_offsets_show_different_frames(bundles, walk, pipeline):
+    bundle = walk[0]
+    single = Player(bundle, "Walk", pipeline, "loop", compiler=bundles.compiler)
+    instanced = Player(bundle, "Walk", pipeline, "loop", instancing=True, compiler=bundles.compiler)
+    t, offset = 0.9, 0.3
+    both = instanced.run([t], instances=[Instance(), Instance(offset=offset)]).positions[0, :, 0]
+    tight = 1e-5 * np.abs(single.manifest.bounds_max).max()
+    assert np.abs(both[0] - single.run([t]).positions[0, 0, 0]).max() <= tight
+    assert np.abs(both[1] - single.run([t + offset]).positions[0, 0, 0]).max() <= tight
+    assert np.abs(both[0] - both[1]).max() > 1.0
+
+
+def test_speed_and_start_time_per_instance(bundles, walk):
+    bundle = walk[0]
+    single = Player(bundle, "Walk", "builtin", "loop", compiler=bundles.compiler)
+    got = single.run([2.0], instances=[Instance(start=1.5, speed=0.5)]).positions[0, 0, 0]
+    expected = single.run([0.25]).positions[0, 0, 0]
+    assert np.abs(got - expected).max() <= 1e-5 * np.abs(single.manifest.bounds_max).max()
+
+
+def test_fade_in_and_out_from_start_and_end_times(bundles, walk):
+    player = Player(walk[0], "Walk", "urp", "loop", fade=(0.5, 0.25), compiler=bundles.compiler)
+    times = [0.5, 1.25, 2.0, 3.0, 3.125, 4.0]
+    alpha = player.run(times, instances=[Instance(start=1.0, end=3.0)]).alpha[:, 0, 0, 0]
+    np.testing.assert_allclose(alpha, [0.0, 0.5, 1.0, 1.0, 0.5, 0.0], atol=1e-6)
+
+
+@pytest.mark.parametrize("pipeline, pass_name", [("builtin", "ShadowCaster"), ("urp", "ShadowCaster"), ("urp", "DepthOnly")])
+def test_every_pass_animates(bundles, walk, pipeline, pass_name):
+    bundle = walk[0]
+    forward = Player(bundle, "Walk", pipeline, "loop", compiler=bundles.compiler).run([0.37]).positions
+    other = Player(bundle, "Walk", pipeline, "loop", pass_name=pass_name, compiler=bundles.compiler).run([0.37]).positions
+    tight = 1e-5 * np.abs(walk[1].manifest.bounds_max).max()
+    assert np.abs(forward[..., :2] - other[..., :2]).max() <= tight
+    # URP's shadow caster clamps depth to the near plane (-1 here, with identity matrices).
+    clamped = np.maximum(forward[..., 2], -1.0) if (pipeline, pass_name) == ("urp", "ShadowCaster") else forward[..., 2]
+    assert np.abs(clamped - other[..., 2]).max() <= tight
+    still = Player(bundle, "Walk", pipeline, "loop", pass_name=pass_name, compiler=bundles.compiler).run([0.0]).positions
+    assert np.abs(other - still).max() > 1.0, "the pass does not animate"
