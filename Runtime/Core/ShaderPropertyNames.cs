@@ -23,6 +23,12 @@ namespace GPUAnimBaker
 
         /// <summary>Length in seconds of the clip played.</summary>
         public const string AnimLength = "_AnimLength";
+
+        /// <summary>Afterimage copies the baked mesh holds (1 without a trail).</summary>
+        public const string CopyCount = "_CopyCount";
+
+        /// <summary>Per instance: (start time, time offset, speed, end time; negative: not ended).</summary>
+        public const string AnimTime = "_AnimTime";
     }
 
     /// <summary>Shader keywords a bake decides (the inspector sets the others).</summary>

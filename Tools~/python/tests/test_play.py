@@ -1,6 +1,7 @@
 """The shaders' vertex stage, executed on llvmpipe over maps baked from real animations,
 against Blender's frames: frame times, in-between times, play modes, afterimage copies,
 instancing, fades and every pass."""
+import os
 import shutil
 from pathlib import Path
 
@@ -140,8 +141,10 @@ def between_frames(bundles, asset, precision, hardware_blend):
 @pytest.mark.parametrize("precision", PRECISIONS)
 @pytest.mark.parametrize("asset", ASSETS)
 def test_between_frames_within_bound_plus_linear_blend(bundles, asset, precision):
+    import conftest
     for name, error, blend, ok in between_frames(bundles, asset, precision, hardware_blend=False):
-        print("%s %s %s: between frames max error %.4g, linear blend %.4g" % (asset, precision, name, error, blend))
+        conftest.MEASUREMENTS.append("between frames %s %s %s: shader max error %.4g, numpy linear blend %.4g"
+                                     % (asset, name, precision, error, blend))
         assert ok, name
 
 
@@ -289,3 +292,21 @@ def test_every_pass_animates(bundles, walk, pipeline, pass_name):
     assert np.abs(clamped - other[..., 2]).max() <= tight
     still = Player(bundle, "Walk", pipeline, "loop", pass_name=pass_name, compiler=bundles.compiler).run([0.0]).positions
     assert np.abs(other - still).max() > 1.0, "the pass does not animate"
+
+
+def test_gpuanim_play_cli_writes_positions(bundles, walk, tmp_path):
+    import subprocess
+    import sys
+    bundle = walk[0]
+    out = tmp_path / "positions.npy"
+    command = [sys.executable, "-m", "gpuanim.play", str(bundle), "--clip", "Walk", "--times", "0,0.2,0.4",
+               "--mode", "loop", "--pipeline", "urp", "--out", str(out)]
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
+    result = subprocess.run(command, capture_output=True, text=True, env=env)
+    assert result.returncode == 0, result.stderr
+    positions = np.load(out)
+    assert positions.shape == (3, walk[1].manifest.vertex_count, 3)
+    assert np.abs(positions[0] - walk[2][0]).max() <= 1e-5 * np.abs(walk[1].manifest.bounds_max).max()
+    missing = subprocess.run(command[:5] + ["Nope"] + command[6:], capture_output=True, text=True, env=env)
+    assert missing.returncode == 2 and "no clip 'Nope'" in missing.stderr
+
