@@ -179,20 +179,39 @@ GPUAnimCopy GPUAnimAfterimage(float copyIndex, float copyCount, float time, floa
     return copy;
 }
 
-// Fade-in / fade-out alpha at time `now`, from the start time, the end time (negative: not
-// ended) and the two durations. The CPU writes start and end once; nothing per frame.
+// Fade alpha at time `now`: fading in from the start time until the end time is set, then
+// fading out from it (endTime negative: not ended). Fade-in is ignored once ended, so a
+// player that ends during fade-in moves endTime back to continue from the alpha reached.
+// The CPU writes start and end once; nothing per frame.
 float GPUAnimFadeAlpha(float now, float startTime, float endTime, float fadeIn, float fadeOut)
 {
-    float alpha = fadeIn > 0.0 ? saturate((now - startTime) / fadeIn) : (now >= startTime ? 1.0 : 0.0);
     if (endTime >= 0.0)
-        alpha *= fadeOut > 0.0 ? 1.0 - saturate((now - endTime) / fadeOut) : (now < endTime ? 1.0 : 0.0);
-    return alpha;
+        return fadeOut > 0.0 ? 1.0 - saturate((now - endTime) / fadeOut) : (now < endTime ? 1.0 : 0.0);
+    return fadeIn > 0.0 ? saturate((now - startTime) / fadeIn) : (now >= startTime ? 1.0 : 0.0);
 }
 
 // Play time in animation seconds: animTime = (startTime, timeOffset, speed, endTime).
 float GPUAnimPlayTime(float now, float4 animTime)
 {
     return (now - animTime.x) * animTime.z + animTime.y;
+}
+
+// One clip playing: clip = (firstRow, frames, rowsPerFrame, loop), its length, and
+// time = (startTime, timeOffset, speed, endTime).
+struct GPUAnimPlayback
+{
+    float4 clip;
+    float length;
+    float4 time;
+};
+
+GPUAnimPlayback GPUAnimMakePlayback(float4 clip, float length, float4 time)
+{
+    GPUAnimPlayback playback;
+    playback.clip = clip;
+    playback.length = length;
+    playback.time = time;
+    return playback;
 }
 
 // An animated vertex: model-space position and alpha (fade x afterimage copy).
@@ -202,21 +221,40 @@ struct GPUAnimVertex
     float alpha;
 };
 
-// The whole decode of one vertex. uv3 = (vertex id, copy index) from the mesh's UV3.
-// afterimage = (copyCount, fadeStep, animStep, unused); fade = (fadeIn, fadeOut) seconds.
-GPUAnimVertex GPUAnimAnimate(sampler2D map, sampler2D mapLow, float4 texelSize, float2 uv3, float now,
-    float4 animTime, float4 clip, float length, float4 samplerParams, float4 samplerScale,
-    float4 afterimage, float3 offsetStep, float2 fade, bool hardwareBlend,
-    int playMode, int displayMode, int precision)
+// Position of a vertex for a playback at play time delayed by `delay` (afterimage copies).
+float3 GPUAnimPoseAt(sampler2D map, sampler2D mapLow, float4 texelSize, float vertexId, float playTime,
+    GPUAnimPlayback playback, float4 samplerParams, float4 samplerScale, bool hardwareBlend, int playMode, int precision)
 {
-    float playTime = GPUAnimPlayTime(now, animTime);
+    float clipTime = GPUAnimClipTime(playTime, playback.length, playMode);
+    GPUAnimFrames frames = GPUAnimFramesAt(clipTime, playback.length, playback.clip);
+    return GPUAnimSamplePosition(map, mapLow, texelSize, vertexId, frames, playback.clip,
+        samplerParams, samplerScale, precision, hardwareBlend);
+}
+
+// The whole decode of one vertex. uv3 = (vertex id, copy index) from the mesh's UV3.
+// `to` is the clip playing; `from` the clip it cross-fades from, weighted out over
+// fade.zw = (cross-fade start time, duration); fade.xy = (fade-in, fade-out) seconds.
+// afterimage = (copyCount, fadeStep, animStep, unused).
+GPUAnimVertex GPUAnimAnimate(sampler2D map, sampler2D mapLow, float4 texelSize, float2 uv3, float now,
+    GPUAnimPlayback to, GPUAnimPlayback from, float4 fade, float4 samplerParams, float4 samplerScale,
+    float4 afterimage, float3 offsetStep, bool hardwareBlend, int playMode, int displayMode, int precision)
+{
+    float playTime = GPUAnimPlayTime(now, to.time);
     GPUAnimCopy copy = GPUAnimAfterimage(uv3.y, afterimage.x, playTime, afterimage.y, afterimage.z, offsetStep, displayMode);
-    float clipTime = GPUAnimClipTime(copy.time, length, playMode);
-    GPUAnimFrames frames = GPUAnimFramesAt(clipTime, length, clip);
+    float3 position = GPUAnimPoseAt(map, mapLow, texelSize, uv3.x, copy.time, to,
+        samplerParams, samplerScale, hardwareBlend, playMode, precision);
+    float weight = fade.w > 0.0 ? saturate((now - fade.z) / fade.w) : 1.0;
+    if (weight < 1.0)
+    {
+        // The copy keeps its delay in the clip it fades from.
+        float fromTime = GPUAnimPlayTime(now, from.time) + (copy.time - playTime);
+        float3 fromPosition = GPUAnimPoseAt(map, mapLow, texelSize, uv3.x, fromTime, from,
+            samplerParams, samplerScale, hardwareBlend, playMode, precision);
+        position = GPUAnimLerp(fromPosition, position, weight);
+    }
     GPUAnimVertex result;
-    result.positionOS = GPUAnimSamplePosition(map, mapLow, texelSize, uv3.x, frames, clip,
-        samplerParams, samplerScale, precision, hardwareBlend) + copy.offset;
-    result.alpha = copy.alpha * GPUAnimFadeAlpha(now, animTime.x, animTime.w, fade.x, fade.y);
+    result.positionOS = position + copy.offset;
+    result.alpha = copy.alpha * GPUAnimFadeAlpha(now, to.time.x, to.time.w, fade.x, fade.y);
     return result;
 }
 

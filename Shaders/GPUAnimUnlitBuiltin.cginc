@@ -14,20 +14,23 @@ float4 _AnimMap_TexelSize;
 sampler2D _AnimMapLow;
 float4 _SamplerParams;
 float4 _SamplerScale;
-float4 _AnimClip;
-float _AnimLength;
 float _HardwareBlend;
 float _CopyCount;
 float _FadeStep;
 float _AnimStep;
 float4 _OffsetStep;
-float _FadeIn;
-float _FadeOut;
 
-// Per instance: (start time, time offset, speed, end time); a material value without instancing.
+// Per instance (GPUAnimPlayer writes them per renderer); material values without instancing.
 UNITY_INSTANCING_BUFFER_START(GPUAnimInstance)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClip)
+    UNITY_DEFINE_INSTANCED_PROP(float, _AnimLength)
     UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTime)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimFade)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClipFrom)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTimeFrom)
 UNITY_INSTANCING_BUFFER_END(GPUAnimInstance)
+
+#define GPUANIM_INSTANCE(name) UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, name)
 
 struct GPUAnimAttributes
 {
@@ -36,14 +39,7 @@ struct GPUAnimAttributes
     UNITY_VERTEX_INPUT_INSTANCE_ID
 };
 
-GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
-{
-    float4 animTime = UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, _AnimTime);
-    return GPUAnimAnimate(_AnimMap, _AnimMapLow, _AnimMap_TexelSize, uv3, _Time.y, animTime,
-        _AnimClip, _AnimLength, _SamplerParams, _SamplerScale,
-        float4(_CopyCount, _FadeStep, _AnimStep, 0.0), _OffsetStep.xyz, float2(_FadeIn, _FadeOut),
-        _HardwareBlend > 0.5, GPUANIM_PLAY_MODE, GPUANIM_DISPLAY_MODE, GPUANIM_PRECISION);
-}
+#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimVertex.hlsl"
 
 // Forward
 

@@ -15,14 +15,15 @@ Shader "GPUAnimBaker/URP/Unlit"
         _AnimClip ("Anim Clip (first row, frames, rows per frame, loop)", Vector) = (0, 1, 1, 1)
         _AnimLength ("Anim Length", Float) = 1
         _AnimTime ("Anim Time (start, offset, speed, end)", Vector) = (0, 0, 1, -1)
+        _AnimFade ("Anim Fade (fade in, fade out, cross-fade start, cross-fade duration)", Vector) = (0, 0, 0, 0)
+        _AnimClipFrom ("Anim Clip From (first row, frames, rows per frame, loop)", Vector) = (0, 1, 1, 1)
+        _AnimTimeFrom ("Anim Time From (start, offset, speed, length)", Vector) = (0, 0, 1, 1)
         [Toggle] _HardwareBlend ("Hardware Frame Blend", Float) = 1
 
         _CopyCount ("Copy Count", Float) = 1
         _FadeStep ("Fade Step", Float) = 0.2
         _AnimStep ("Anim Step", Float) = 0.1
         _OffsetStep ("Offset Step", Vector) = (0, 0, 0, 0)
-        _FadeIn ("Fade In", Float) = 0
-        _FadeOut ("Fade Out", Float) = 0
 
         [Enum(UnityEngine.Rendering.BlendMode)] _SrcBlend ("Src Blend", Float) = 1
         [Enum(UnityEngine.Rendering.BlendMode)] _DstBlend ("Dst Blend", Float) = 0

@@ -12,29 +12,35 @@ CBUFFER_START(UnityPerMaterial)
     float4 _AnimMap_TexelSize;
     float4 _SamplerParams;
     float4 _SamplerScale;
-    float4 _AnimClip;
     float4 _OffsetStep;
-    float _AnimLength;
     float _HardwareBlend;
     float _CopyCount;
     float _FadeStep;
     float _AnimStep;
-    float _FadeIn;
-    float _FadeOut;
 #ifndef UNITY_INSTANCING_ENABLED
+    float4 _AnimClip;
     float4 _AnimTime;
+    float4 _AnimFade;
+    float4 _AnimClipFrom;
+    float4 _AnimTimeFrom;
+    float _AnimLength;
 #endif
 CBUFFER_END
 
-// Per instance: (start time, time offset, speed, end time). Instanced variants read it from
+// Per instance (GPUAnimPlayer writes them per renderer). Instanced variants read them from
 // the instancing buffer (the SRP Batcher does not draw those); the others from the material.
 #ifdef UNITY_INSTANCING_ENABLED
 UNITY_INSTANCING_BUFFER_START(GPUAnimInstance)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClip)
+    UNITY_DEFINE_INSTANCED_PROP(float, _AnimLength)
     UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTime)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimFade)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClipFrom)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTimeFrom)
 UNITY_INSTANCING_BUFFER_END(GPUAnimInstance)
-#define GPUANIM_ANIM_TIME UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, _AnimTime)
+#define GPUANIM_INSTANCE(name) UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, name)
 #else
-#define GPUANIM_ANIM_TIME _AnimTime
+#define GPUANIM_INSTANCE(name) name
 #endif
 
 sampler2D _MainTex;
@@ -48,12 +54,6 @@ struct GPUAnimAttributes
     UNITY_VERTEX_INPUT_INSTANCE_ID
 };
 
-GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
-{
-    return GPUAnimAnimate(_AnimMap, _AnimMapLow, _AnimMap_TexelSize, uv3, _Time.y, GPUANIM_ANIM_TIME,
-        _AnimClip, _AnimLength, _SamplerParams, _SamplerScale,
-        float4(_CopyCount, _FadeStep, _AnimStep, 0.0), _OffsetStep.xyz, float2(_FadeIn, _FadeOut),
-        _HardwareBlend > 0.5, GPUANIM_PLAY_MODE, GPUANIM_DISPLAY_MODE, GPUANIM_PRECISION);
-}
+#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimVertex.hlsl"
 
 #endif // GPUANIMBAKER_UNLIT_URP_INPUT_HLSL

@@ -29,6 +29,15 @@ namespace GPUAnimBaker
 
         /// <summary>Per instance: (start time, time offset, speed, end time; negative: not ended).</summary>
         public const string AnimTime = "_AnimTime";
+
+        /// <summary>Per instance: (fade-in, fade-out, cross-fade start time, cross-fade duration).</summary>
+        public const string AnimFade = "_AnimFade";
+
+        /// <summary>Per instance: the clip cross-faded from, as <see cref="AnimClip"/>.</summary>
+        public const string AnimClipFrom = "_AnimClipFrom";
+
+        /// <summary>Per instance: (start time, time offset, speed, length) of the clip cross-faded from.</summary>
+        public const string AnimTimeFrom = "_AnimTimeFrom";
     }
 
     /// <summary>Shader keywords a bake decides (the inspector sets the others).</summary>

@@ -39,15 +39,23 @@ class Afterimage:
 
 @dataclass
 class Instance:
-    """Per-instance `_AnimTime`: start time, time offset, speed, end time (negative: none)."""
+    """Per-instance playback, as GPUAnimPlayer writes it: the clip (None: the player's) with
+    `_AnimTime` = (start, offset, speed, end; negative end: not ended), fades, and the clip it
+    cross-fades from over [cross_start, cross_start + cross_duration]."""
 
     start: float = 0.0
     offset: float = 0.0
     speed: float = 1.0
     end: float = -1.0
-
-    def vector(self):
-        return (self.start, self.offset, self.speed, self.end)
+    clip: Optional[str] = None
+    fade_in: float = 0.0
+    fade_out: float = 0.0
+    from_clip: Optional[str] = None
+    from_start: float = 0.0
+    from_offset: float = 0.0
+    from_speed: float = 1.0
+    cross_start: float = 0.0
+    cross_duration: float = 0.0
 
 
 @dataclass
@@ -76,7 +84,7 @@ class Player:
 
     def __init__(self, bundle: Path, clip: str, pipeline: str = "builtin", mode: str = "loop",
                  display: str = "normal", pass_name: Optional[str] = None, hardware_blend: bool = True,
-                 instancing: bool = False, fade=(0.0, 0.0), compiler: Optional[Compiler] = None):
+                 instancing: bool = False, compiler: Optional[Compiler] = None):
         self.manifest = load_manifest(Path(bundle))
         self.clip = next((c for c in self.manifest.clips if c.name == clip), None)
         if self.clip is None:
@@ -94,7 +102,6 @@ class Player:
         self.glsl = self.compiler.glsl(spirv, "330", "vert")
         self.instancing = instancing
         self.hardware_blend = hardware_blend
-        self.fade = fade
         self._build()
 
     def _build(self):
@@ -129,6 +136,24 @@ class Player:
         self.textures = textures
         self.fbo = ctx.simple_framebuffer((1, 1))
 
+    def clip_vector(self, name: Optional[str]):
+        """(`_AnimClip` vector, length) of a clip of the bundle (None: the player's clip)."""
+        clip = self.clip if name is None else next(c for c in self.manifest.clips if c.name == name)
+        return (float(clip.first_row), float(clip.frames), float(clip.rows_per_frame), 1.0 if clip.loop else 0.0), float(clip.length)
+
+    def instance_values(self, instance: Instance):
+        """The per-instance properties of an instance, by name."""
+        clip, length = self.clip_vector(instance.clip)
+        from_clip, from_length = self.clip_vector(instance.from_clip or instance.clip)
+        return {
+            "_AnimClip": clip,
+            "_AnimLength": length,
+            "_AnimTime": (instance.start, instance.offset, instance.speed, instance.end),
+            "_AnimFade": (instance.fade_in, instance.fade_out, instance.cross_start, instance.cross_duration),
+            "_AnimClipFrom": from_clip,
+            "_AnimTimeFrom": (instance.from_start, instance.from_offset, instance.from_speed, from_length),
+        }
+
     def set(self, name: str, value):
         for member in self.uniforms.get(name, []):
             member.value = value
@@ -147,30 +172,25 @@ class Player:
         w = scale[0] if m.precision == "rgb24" else 1.0
         self.set("_SamplerParams", (offset[0], offset[1], offset[2], w))
         self.set("_SamplerScale", (scale[0], scale[1], scale[2], 0.0))
-        self.set("_AnimClip", (float(clip.first_row), float(clip.frames), float(clip.rows_per_frame),
-                               1.0 if clip.loop else 0.0))
-        self.set("_AnimLength", float(clip.length))
         self.set("_HardwareBlend", 1.0 if self.hardware_blend else 0.0)
         self.set("_CopyCount", float(afterimage.copies))
         self.set("_FadeStep", float(afterimage.fade_step))
         self.set("_AnimStep", float(afterimage.anim_step))
         self.set("_OffsetStep", tuple(float(v) for v in afterimage.offset_step) + (0.0,))
-        self.set("_FadeIn", float(self.fade[0]))
-        self.set("_FadeOut", float(self.fade[1]))
         self.set("_ShadowBias", (0.0, 0.0, 0.0, 0.0))
         self.set("unity_LightShadowBias", (0.0, 0.0, 0.0, 0.0))
         self.set("_LightDirection", (0.0, 1.0, 0.0))
         self.set("SPIRV_Cross_BaseInstance", 0)
-        if self.instancing:
-            array = self.uniforms.get("_AnimTime", [None])[0]
-            if array is None:
-                raise KeyError("the instanced shader has no _AnimTime array")
-            vectors = [i.vector() for i in instances]
-            array.value = vectors + [vectors[-1]] * (array.array_length - len(vectors))
-        else:
-            if len(instances) != 1:
-                raise ValueError("several instances need instancing=True")
-            self.set("_AnimTime", instances[0].vector())
+        if len(instances) != 1 and not self.instancing:
+            raise ValueError("several instances need instancing=True")
+        per_instance = [self.instance_values(i) for i in instances]
+        for name in per_instance[0]:
+            values = [v[name] for v in per_instance]
+            if self.instancing:
+                member = self.uniforms[name][0]
+                member.value = values + [values[-1]] * (member.array_length - len(values))
+            else:
+                self.set(name, values[0])
 
         vertex_count = m.vertex_count
         copies = afterimage.copies

@@ -12,6 +12,7 @@ import re
 import shutil
 import subprocess
 import tempfile
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Tuple
@@ -133,8 +134,9 @@ class Compiler:
         key = hashlib.sha1((stage + shader_pass.entry[stage] + text).encode()).hexdigest()
         if key in self.cache:
             return self.cache[key]
-        src = self.work / (key + ".hlsl")
-        out = self.work / (key + ".spv")
+        unique = key + "-" + uuid.uuid4().hex[:8]
+        src = self.work / (unique + ".hlsl")
+        out = self.work / (unique + ".spv")
         src.write_text(text)
         run(["glslangValidator", "-D", "-V", "-S", stage, "-e", shader_pass.entry[stage], "--hlsl-dx9-compatible",
              "-I" + str(STUB_INCLUDES), "-I" + str(self.work / "include"), "-I" + str(SHADERS), str(src),
@@ -146,7 +148,8 @@ class Compiler:
     def glsl(self, spirv: bytes, target: str, stage: str) -> str:
         """Cross-compiles SPIR-V to "330" (GLSL 3.30 core) or "300es" (GLSL ES 3.00), then
         validates the result with glslang."""
-        key = hashlib.sha1(spirv).hexdigest()
+        # Unique names: variants with equal SPIR-V may be cross-compiled at once on threads.
+        key = uuid.uuid4().hex
         spv = self.work / (key + ".spv")
         spv.write_bytes(spirv)
         flags = ["--version", "330", "--no-es"] if target == "330" else ["--version", "300", "--es"]

@@ -274,10 +274,30 @@ def test_speed_and_start_time_per_instance(bundles, walk):
 
 
 def test_fade_in_and_out_from_start_and_end_times(bundles, walk):
-    player = Player(walk[0], "Walk", "urp", "loop", fade=(0.5, 0.25), compiler=bundles.compiler)
-    times = [0.5, 1.25, 2.0, 3.0, 3.125, 4.0]
-    alpha = player.run(times, instances=[Instance(start=1.0, end=3.0)]).alpha[:, 0, 0, 0]
-    np.testing.assert_allclose(alpha, [0.0, 0.5, 1.0, 1.0, 0.5, 0.0], atol=1e-6)
+    player = Player(walk[0], "Walk", "urp", "loop", compiler=bundles.compiler)
+    playing = Instance(start=1.0, fade_in=0.5, fade_out=0.25)
+    alpha = player.run([0.5, 1.25, 2.0], instances=[playing]).alpha[:, 0, 0, 0]
+    np.testing.assert_allclose(alpha, [0.0, 0.5, 1.0], atol=1e-6)
+    ended = Instance(start=1.0, end=3.0, fade_in=0.5, fade_out=0.25)
+    alpha = player.run([3.0, 3.125, 4.0], instances=[ended]).alpha[:, 0, 0, 0]
+    np.testing.assert_allclose(alpha, [1.0, 0.5, 0.0], atol=1e-6)
+
+
+@pytest.mark.parametrize("pipeline", ["builtin", "urp"])
+def test_cross_fade_blends_two_clips_of_the_atlas(bundles, pipeline):
+    bundle = bundles.bake("Fox", "rgb24")
+    run = Player(bundle, "Run", pipeline, "loop", compiler=bundles.compiler)
+    walk = Player(bundle, "Walk", pipeline, "loop", compiler=bundles.compiler)
+    now, start, duration = 5.0, 4.9, 0.4  # a quarter of the way from Run to Walk
+    fading = Instance(start=4.9, clip="Walk", from_clip="Run", from_start=2.0, from_offset=0.1,
+                      cross_start=start, cross_duration=duration)
+    got = walk.run([now], instances=[fading]).positions[0, 0, 0]
+    to_pose = walk.run([now - 4.9]).positions[0, 0, 0]
+    from_pose = run.run([now - 2.0 + 0.1]).positions[0, 0, 0]
+    expected = 0.75 * from_pose + 0.25 * to_pose
+    assert np.abs(got - expected).max() <= 1e-5 * np.abs(walk.manifest.bounds_max).max()
+    done = walk.run([start + duration + 0.01], instances=[fading]).positions[0, 0, 0]
+    assert np.abs(done - walk.run([start + duration + 0.01 - 4.9]).positions[0, 0, 0]).max() <= 1e-4
 
 
 @pytest.mark.parametrize("pipeline, pass_name", [("builtin", "ShadowCaster"), ("urp", "ShadowCaster"), ("urp", "DepthOnly")])

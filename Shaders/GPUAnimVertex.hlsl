@@ -1,0 +1,21 @@
+// GPU Anim Baker: the animated vertex from the material and per-instance properties, shared
+// by the Built-in RP and URP passes. Included after the properties are declared and
+// GPUANIM_INSTANCE(name) reads a per-instance property.
+
+#ifndef GPUANIMBAKER_VERTEX_HLSL
+#define GPUANIMBAKER_VERTEX_HLSL
+
+GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
+{
+    float4 timeFrom = GPUANIM_INSTANCE(_AnimTimeFrom);
+    GPUAnimPlayback to = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClip), GPUANIM_INSTANCE(_AnimLength),
+        GPUANIM_INSTANCE(_AnimTime));
+    GPUAnimPlayback from = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClipFrom), timeFrom.w,
+        float4(timeFrom.xyz, -1.0));
+    return GPUAnimAnimate(_AnimMap, _AnimMapLow, _AnimMap_TexelSize, uv3, _Time.y, to, from,
+        GPUANIM_INSTANCE(_AnimFade), _SamplerParams, _SamplerScale,
+        float4(_CopyCount, _FadeStep, _AnimStep, 0.0), _OffsetStep.xyz,
+        _HardwareBlend > 0.5, GPUANIM_PLAY_MODE, GPUANIM_DISPLAY_MODE, GPUANIM_PRECISION);
+}
+
+#endif // GPUANIMBAKER_VERTEX_HLSL
