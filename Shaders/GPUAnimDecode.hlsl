@@ -179,14 +179,14 @@ GPUAnimCopy GPUAnimAfterimage(float copyIndex, float copyCount, float time, floa
     return copy;
 }
 
-// Fade alpha at time `now`: fading in from the start time until the end time is set, then
-// fading out from it (endTime negative: not ended). Fade-in is ignored once ended, so a
-// player that ends during fade-in moves endTime back to continue from the alpha reached.
-// The CPU writes start and end once; nothing per frame.
+// Fade alpha at time `now`: fading in from the start time until ended, then fading out to
+// reach 0 at endTime, the fade-out's finish (negative: not ended; shader time is never
+// negative). Fade-in is ignored once ended, so a player that ends during fade-in picks a
+// finish time that continues from the alpha reached. The CPU writes both once.
 float GPUAnimFadeAlpha(float now, float startTime, float endTime, float fadeIn, float fadeOut)
 {
     if (endTime >= 0.0)
-        return fadeOut > 0.0 ? 1.0 - saturate((now - endTime) / fadeOut) : (now < endTime ? 1.0 : 0.0);
+        return fadeOut > 0.0 ? saturate((endTime - now) / fadeOut) : (now < endTime ? 1.0 : 0.0);
     return fadeIn > 0.0 ? saturate((now - startTime) / fadeIn) : (now >= startTime ? 1.0 : 0.0);
 }
 
@@ -197,7 +197,7 @@ float GPUAnimPlayTime(float now, float4 animTime)
 }
 
 // One clip playing: clip = (firstRow, frames, rowsPerFrame, loop), its length, and
-// time = (startTime, timeOffset, speed, endTime).
+// time = (startTime, timeOffset, speed, fade-out finish time).
 struct GPUAnimPlayback
 {
     float4 clip;

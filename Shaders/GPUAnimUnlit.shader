@@ -12,7 +12,7 @@ Shader "GPUAnimBaker/Unlit"
         _SamplerScale ("Sampler Scale (xyz)", Vector) = (1, 1, 1, 0)
         _AnimClip ("Anim Clip (first row, frames, rows per frame, loop)", Vector) = (0, 1, 1, 1)
         _AnimLength ("Anim Length", Float) = 1
-        _AnimTime ("Anim Time (start, offset, speed, end)", Vector) = (0, 0, 1, -1)
+        _AnimTime ("Anim Time (start, offset, speed, fade-out finish)", Vector) = (0, 0, 1, -1)
         _AnimFade ("Anim Fade (fade in, fade out, cross-fade start, cross-fade duration)", Vector) = (0, 0, 0, 0)
         _AnimClipFrom ("Anim Clip From (first row, frames, rows per frame, loop)", Vector) = (0, 1, 1, 1)
         _AnimTimeFrom ("Anim Time From (start, offset, speed, length)", Vector) = (0, 0, 1, 1)

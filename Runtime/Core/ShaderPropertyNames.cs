@@ -27,7 +27,7 @@ namespace GPUAnimBaker
         /// <summary>Afterimage copies the baked mesh holds (1 without a trail).</summary>
         public const string CopyCount = "_CopyCount";
 
-        /// <summary>Per instance: (start time, time offset, speed, end time; negative: not ended).</summary>
+        /// <summary>Per instance: (start time, time offset, speed, fade-out finish time; negative: not ended).</summary>
         public const string AnimTime = "_AnimTime";
 
         /// <summary>Per instance: (fade-in, fade-out, cross-fade start time, cross-fade duration).</summary>

@@ -40,7 +40,7 @@ class Afterimage:
 @dataclass
 class Instance:
     """Per-instance playback, as GPUAnimPlayer writes it: the clip (None: the player's) with
-    `_AnimTime` = (start, offset, speed, end; negative end: not ended), fades, and the clip it
+    `_AnimTime` = (start, offset, speed, end = fade-out finish; negative: not ended), fades, and the clip it
     cross-fades from over [cross_start, cross_start + cross_duration]."""
 
     start: float = 0.0

@@ -278,7 +278,7 @@ def test_fade_in_and_out_from_start_and_end_times(bundles, walk):
     playing = Instance(start=1.0, fade_in=0.5, fade_out=0.25)
     alpha = player.run([0.5, 1.25, 2.0], instances=[playing]).alpha[:, 0, 0, 0]
     np.testing.assert_allclose(alpha, [0.0, 0.5, 1.0], atol=1e-6)
-    ended = Instance(start=1.0, end=3.0, fade_in=0.5, fade_out=0.25)
+    ended = Instance(start=1.0, end=3.25, fade_in=0.5, fade_out=0.25)  # End() at 3 s
     alpha = player.run([3.0, 3.125, 4.0], instances=[ended]).alpha[:, 0, 0, 0]
     np.testing.assert_allclose(alpha, [1.0, 0.5, 0.0], atol=1e-6)
 
