@@ -1,0 +1,142 @@
+using System;
+using System.Collections.Generic;
+
+namespace GPUAnimBaker
+{
+    /// <summary>The keywords and render state a material gets for its <see cref="MaterialSettings"/>.</summary>
+    public sealed class MaterialState
+    {
+        public readonly List<string> EnabledKeywords = new List<string>();
+        public readonly List<string> DisabledKeywords = new List<string>();
+
+        /// <summary><c>_SrcBlend</c>, <c>_DstBlend</c> as Unity's AnimBlendMode values.</summary>
+        public int SrcBlend, DstBlend;
+
+        /// <summary><c>_ZWrite</c>: 1 on, 0 off.</summary>
+        public int ZWrite;
+
+        /// <summary><c>_ColorMask</c> (ColorWriteMask).</summary>
+        public int ColorMask;
+
+        public int RenderQueue;
+
+        /// <summary>The RenderType tag: Opaque or Transparent.</summary>
+        public string RenderType;
+    }
+
+    /// <summary>
+    /// Settings to keywords and render state, and back from a material's keywords: the engine-free
+    /// half of the material inspector, so every branch of the shader is set consistently.
+    /// </summary>
+    public static class MaterialSetup
+    {
+        // Unity's Rendering.BlendMode values.
+        const int Zero = 0, One = 1, SrcAlpha = 5, OneMinusSrcAlpha = 10;
+
+        public const int GeometryQueue = 2000;
+        public const int TransparentQueue = 3000;
+
+        static readonly string[] Play = { "_PLAY_LOOP", "_PLAY_ONCE", "_PLAY_PINGPONG" };
+        static readonly string[] Display =
+        {
+            "_DISPLAY_NORMAL", "_DISPLAY_TRAIL", "_DISPLAY_TRAIL_SKIP", "_DISPLAY_MOTION_BLUR",
+            "_DISPLAY_TRAIL_DRIFT", "_DISPLAY_TRAIL_SKIP_DRIFT"
+        };
+        static readonly string[] Blend = { "_BLEND_OPAQUE", "_BLEND_ALPHA", "_BLEND_ADDITIVE" };
+
+        /// <summary>Every keyword the package's shaders declare, by group.</summary>
+        public static string[][] KeywordGroups => new[] { (string[])Play.Clone(), (string[])Display.Clone(), (string[])Blend.Clone(), ShaderKeywords.AllPrecisions };
+
+        public static string KeywordOf(AnimPlayMode mode) => Play[(int)mode];
+
+        public static string KeywordOf(AnimDisplayMode mode) => Display[(int)mode];
+
+        public static string KeywordOf(AnimBlendMode mode) => Blend[(int)mode];
+
+        /// <summary>Whether a display mode draws afterimage copies (and needs a mesh baked with copies).</summary>
+        public static bool HasCopies(AnimDisplayMode mode) => mode != AnimDisplayMode.Normal;
+
+        /// <summary>Whether the offset step moves the copies.</summary>
+        public static bool Drifts(AnimDisplayMode mode) => mode == AnimDisplayMode.TrailDrift || mode == AnimDisplayMode.TrailSkipDrift;
+
+        public static MaterialState Apply(MaterialSettings settings)
+        {
+            var state = new MaterialState();
+            Choose(state, Play, (int)settings.PlayMode);
+            Choose(state, Display, (int)settings.DisplayMode);
+            Choose(state, Blend, (int)settings.BlendMode);
+            Choose(state, ShaderKeywords.AllPrecisions, (int)settings.Precision);
+            switch (settings.BlendMode)
+            {
+                case AnimBlendMode.AlphaBlend:
+                    state.SrcBlend = SrcAlpha;
+                    state.DstBlend = OneMinusSrcAlpha;
+                    state.ZWrite = 0;
+                    state.RenderType = "Transparent";
+                    break;
+                case AnimBlendMode.Additive:
+                    // The shader premultiplies colour by alpha, so fades darken.
+                    state.SrcBlend = One;
+                    state.DstBlend = One;
+                    state.ZWrite = 0;
+                    state.RenderType = "Transparent";
+                    break;
+                default:
+                    state.SrcBlend = One;
+                    state.DstBlend = Zero;
+                    state.ZWrite = 1;
+                    state.RenderType = "Opaque";
+                    break;
+            }
+            state.ColorMask = (int)settings.ChannelMask;
+            var defaultQueue = settings.BlendMode == AnimBlendMode.Opaque ? GeometryQueue : TransparentQueue;
+            state.RenderQueue = settings.RenderQueue >= 0 ? settings.RenderQueue : defaultQueue;
+            return state;
+        }
+
+        /// <summary>
+        /// The settings a material's keywords and render state express. A group with no keyword or
+        /// several reads as its first or first-named keyword, as the shader does.
+        /// </summary>
+        public static MaterialSettings Read(ICollection<string> enabledKeywords, int colorMask = 15, int renderQueue = -1)
+        {
+            var settings = new MaterialSettings
+            {
+                PlayMode = (AnimPlayMode)Find(Play, enabledKeywords),
+                DisplayMode = (AnimDisplayMode)Find(Display, enabledKeywords),
+                BlendMode = (AnimBlendMode)Find(Blend, enabledKeywords),
+                Precision = (Precision)Find(ShaderKeywords.AllPrecisions, enabledKeywords),
+                ChannelMask = Enum.IsDefined(typeof(ChannelMask), colorMask) ? (ChannelMask)colorMask : ChannelMask.RGBA
+            };
+            var defaultQueue = settings.BlendMode == AnimBlendMode.Opaque ? GeometryQueue : TransparentQueue;
+            settings.RenderQueue = renderQueue >= 0 && renderQueue != defaultQueue ? renderQueue : -1;
+            return settings;
+        }
+
+        /// <summary>Whether a material's keywords are exactly one per group, as <see cref="Apply"/> leaves them.</summary>
+        public static bool IsConsistent(ICollection<string> enabledKeywords)
+        {
+            foreach (var group in KeywordGroups)
+            {
+                var count = 0;
+                foreach (var keyword in group)
+                    if (enabledKeywords.Contains(keyword)) count++;
+                if (count != 1) return false;
+            }
+            return true;
+        }
+
+        static void Choose(MaterialState state, string[] group, int index)
+        {
+            for (var i = 0; i < group.Length; i++)
+                (i == index ? state.EnabledKeywords : state.DisabledKeywords).Add(group[i]);
+        }
+
+        static int Find(string[] group, ICollection<string> enabled)
+        {
+            for (var i = 0; i < group.Length; i++)
+                if (enabled.Contains(group[i])) return i;
+            return 0;
+        }
+    }
+}
