@@ -12,6 +12,7 @@ Usage::
 import argparse
 import os
 import re
+import subprocess
 import sys
 import uuid
 
@@ -37,8 +38,24 @@ def hidden(name):
     return name.startswith(".") or name.endswith("~")
 
 
+def git_ignored(root):
+    """A predicate for paths git ignores under root (build outputs, test results); none outside git."""
+    try:
+        listed = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard", "-z"],
+                                cwd=root, capture_output=True, check=True).stdout.decode().split("\0")
+    except (OSError, subprocess.CalledProcessError):
+        return lambda path: False
+    kept = set()
+    for path in filter(None, listed):
+        while path:
+            kept.add(os.path.normpath(path))
+            path = os.path.dirname(path)
+    return lambda path: path not in kept
+
+
 def imported_paths(root):
-    """Relative paths of every file and folder Unity imports, .meta files excluded."""
+    """Relative paths of every file and folder Unity imports, .meta files and git-ignored files excluded."""
+    ignored = git_ignored(root)
     paths = []
     for folder, dirs, files in os.walk(root):
         dirs[:] = sorted(d for d in dirs if not hidden(d))
@@ -48,7 +65,7 @@ def imported_paths(root):
         for name in sorted(files):
             if not hidden(name) and not name.endswith(".meta"):
                 paths.append(os.path.normpath(os.path.join(rel, name)))
-    return paths
+    return [p for p in paths if not (ignored(p) and not os.path.exists(os.path.join(root, p + ".meta")))]
 
 
 def meta_text(root, path):
