@@ -5,8 +5,13 @@ namespace GPUAnimBaker
     /// <summary>Writes bake results into materials, so artists never type sampler params.</summary>
     public static class GPUAnimMaterials
     {
+        static readonly int AnimMapId = Shader.PropertyToID(ShaderPropertyNames.AnimMap);
+        static readonly int AnimMapLowId = Shader.PropertyToID(ShaderPropertyNames.AnimMapLow);
         static readonly int SamplerParamsId = Shader.PropertyToID(ShaderPropertyNames.SamplerParams);
         static readonly int SamplerScaleId = Shader.PropertyToID(ShaderPropertyNames.SamplerScale);
+        static readonly int AnimClipId = Shader.PropertyToID(ShaderPropertyNames.AnimClip);
+        static readonly int AnimLengthId = Shader.PropertyToID(ShaderPropertyNames.AnimLength);
+        static readonly int CopyCountId = Shader.PropertyToID(ShaderPropertyNames.CopyCount);
 
         /// <summary>Sets <c>_SamplerParams</c> and <c>_SamplerScale</c> for the precision mode of a bake.</summary>
         public static void SetSamplerParams(Material material, Precision precision, SamplerParams samplerParams)
@@ -15,6 +20,30 @@ namespace GPUAnimBaker
             material.SetVector(SamplerParamsId, new Vector4(x, y, z, w));
             material.SetVector(SamplerScaleId,
                 new Vector4(samplerParams.ScaleX, samplerParams.ScaleY, samplerParams.ScaleZ, 0f));
+        }
+
+        /// <summary>Enables the keyword of <paramref name="precision"/> and disables the other precision keywords.</summary>
+        public static void SetPrecision(Material material, Precision precision)
+        {
+            foreach (var keyword in ShaderKeywords.AllPrecisions) material.DisableKeyword(keyword);
+            material.EnableKeyword(ShaderKeywords.Of(precision));
+        }
+
+        /// <summary>
+        /// Sets everything a bake decides (the "Material properties" of Documentation~/bundle-format.md)
+        /// for playing clip <paramref name="clip"/> of <paramref name="data"/>.
+        /// </summary>
+        public static void Apply(Material material, GPUAnimData data, int clip)
+        {
+            var row = data.Clips[clip];
+            var maps = data.Maps[row.Map];
+            material.SetTexture(AnimMapId, maps.Map);
+            material.SetTexture(AnimMapLowId, maps.Low);
+            SetSamplerParams(material, data.Precision, data.SamplerParams);
+            material.SetVector(AnimClipId, row.ShaderVector);
+            material.SetFloat(AnimLengthId, row.Length);
+            material.SetFloat(CopyCountId, data.Copies);
+            SetPrecision(material, data.Precision);
         }
     }
 }

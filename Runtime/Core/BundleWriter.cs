@@ -2,33 +2,38 @@ using System;
 using System.IO;
 using System.Text;
 
-namespace GPUAnimBaker.Offline
+namespace GPUAnimBaker
 {
     /// <summary>
-    /// Writes a bundle folder all at once: everything goes into a hidden sibling folder first and
-    /// is moved into place at the end, so a failed bake leaves no partial bundle. An existing
-    /// folder is replaced only when it is empty or an earlier bundle.
+    /// Writes a bundle folder (Documentation~/bundle-format.md) all at once: everything goes into a
+    /// hidden sibling folder first and is moved into place at the end, so a failed bake leaves no
+    /// partial bundle. An existing folder is replaced only when it is empty or an earlier bundle.
+    /// The offline command and the Unity validation export both write bundles with it.
     /// </summary>
-    static class BundleWriter
+    public static class BundleWriter
     {
-        public static void Write(string outDir, BakeInput input, BakeResult result, string[][] referenceFiles)
+        /// <summary>
+        /// Writes <paramref name="outDir"/>. <paramref name="writeReference"/>(clip, frame, path) writes one
+        /// reference frame; when null, each frame is written as OBJ from the positions that were baked.
+        /// </summary>
+        public static void Write(string outDir, BakeInput input, BakeResult result, Action<int, int, string> writeReference = null)
         {
-            outDir = Path.GetFullPath(outDir.TrimEnd(Path.DirectorySeparatorChar));
+            outDir = Path.GetFullPath(outDir.TrimEnd(Path.DirectorySeparatorChar, '/'));
             RequireReplaceable(outDir);
             var parent = Path.GetDirectoryName(outDir);
             if (!Directory.Exists(parent))
-                throw new BakeException(parent, "the output folder's parent does not exist; create it or choose another --out");
+                throw new BakeException(parent, "the output folder's parent does not exist; create it or choose another output folder");
             var staging = Path.Combine(parent, "." + Path.GetFileName(outDir) + ".partial-" + Guid.NewGuid().ToString("N"));
             try
             {
                 Directory.CreateDirectory(staging);
-                WriteContents(staging, input, result, referenceFiles);
+                WriteContents(staging, input, result, writeReference);
                 Replace(staging, outDir);
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
             {
                 TryDelete(staging);
-                throw new BakeException(outDir, $"cannot write the bundle ({e.Message}); choose a writable --out folder");
+                throw new BakeException(outDir, $"cannot write the bundle ({e.Message}); choose a writable output folder");
             }
             catch
             {
@@ -37,7 +42,7 @@ namespace GPUAnimBaker.Offline
             }
         }
 
-        static void WriteContents(string dir, BakeInput input, BakeResult result, string[][] referenceFiles)
+        static void WriteContents(string dir, BakeInput input, BakeResult result, Action<int, int, string> writeReference)
         {
             var plan = result.Plan;
             for (var m = 0; m < plan.Maps.Length; m++)
@@ -50,15 +55,20 @@ namespace GPUAnimBaker.Offline
                         using (var stream = File.Create(path))
                             NpyWriter.WriteHalfMap(stream, map.Width, map.Height, result.Maps[m][f]);
                     else
-                        PngWriter.WriteRgb24(path, map.Width, map.Height, result.Maps[m][f]);
+                        File.WriteAllBytes(path, PngEncoder.EncodeRgb24(map.Width, map.Height, result.Maps[m][f]));
                 }
             }
             for (var c = 0; c < input.Clips.Count; c++)
             {
-                var folder = Path.Combine(dir, FileNames.ReferenceFolder(input.Clips[c].Name));
+                var clip = input.Clips[c];
+                var folder = Path.Combine(dir, FileNames.ReferenceFolder(clip.Name));
                 Directory.CreateDirectory(folder);
-                for (var f = 0; f < referenceFiles[c].Length; f++)
-                    File.Copy(referenceFiles[c][f], Path.Combine(folder, FileNames.ReferenceFrame(f)));
+                for (var f = 0; f < clip.Frames.Count; f++)
+                {
+                    var path = Path.Combine(folder, FileNames.ReferenceFrame(f));
+                    if (writeReference != null) writeReference(c, f, path);
+                    else ObjWriter.WritePositions(path, clip.Frames[f]);
+                }
             }
             File.WriteAllText(Path.Combine(dir, BundleManifest.FileName), BundleManifest.ToJson(input, result), new UTF8Encoding(false));
         }
@@ -66,11 +76,11 @@ namespace GPUAnimBaker.Offline
         /// <summary>Refuses to replace a folder that holds anything but an earlier bundle.</summary>
         static void RequireReplaceable(string outDir)
         {
-            if (File.Exists(outDir)) throw new BakeException(outDir, "is a file, not a folder; choose another --out");
+            if (File.Exists(outDir)) throw new BakeException(outDir, "is a file, not a folder; choose another output folder");
             if (!Directory.Exists(outDir) || Directory.GetFileSystemEntries(outDir).Length == 0) return;
             var manifest = Path.Combine(outDir, BundleManifest.FileName);
             if (!File.Exists(manifest) || !File.ReadAllText(manifest).Contains("\"" + BundleManifest.Format + "\""))
-                throw new BakeException(outDir, "the folder exists and is not a bundle; it was left untouched. Choose an empty or new --out folder");
+                throw new BakeException(outDir, "the folder exists and is not a bundle; it was left untouched. Choose an empty or new output folder");
         }
 
         static void Replace(string staging, string outDir)

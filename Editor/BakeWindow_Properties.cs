@@ -1,0 +1,45 @@
+using UnityEngine;
+
+namespace GPUAnimBaker.Editor
+{
+    sealed partial class BakeWindow
+    {
+        [SerializeField] GameObject source;
+        [SerializeField] Shader shader;
+        [SerializeField] Precision precision = Precision.Rgb24;
+        [SerializeField] Layout layout = Layout.PerClip;
+        [SerializeField] int maxWidth = LayoutPlan.DefaultMaxWidth;
+        [SerializeField] int copies = 1;
+        [SerializeField] Vector3 trailOffset;
+        [SerializeField] MeshChannels keep = MeshChannelNames.Default;
+        [SerializeField] bool allow32BitIndices = true;
+        [SerializeField] bool validationExport;
+        [SerializeField] string exportRoot = "";
+        [SerializeField] bool previewAfterBake = true;
+
+        // The model as read, with the artist's clip choices; read again after a domain reload.
+        ModelSource model;
+        string readError;
+        Vector2 scroll;
+        bool showImportRules;
+
+        /// <summary>The request the window's options describe.</summary>
+        BakeRequest Request()
+        {
+            var request = new BakeRequest { Model = model != null ? model.Facts : new ModelFacts() };
+            request.Maps.Precision = precision;
+            request.Maps.Layout = layout;
+            request.Maps.MaxWidth = maxWidth;
+            request.Mesh.Copies = copies;
+            request.Mesh.Keep = keep;
+            request.Mesh.Allow32BitIndices = allow32BitIndices;
+            request.Mesh.TrailOffsetX = trailOffset.x;
+            request.Mesh.TrailOffsetY = trailOffset.y;
+            request.Mesh.TrailOffsetZ = trailOffset.z;
+            return request;
+        }
+
+        /// <summary>The folder validation bundles go to: each model's bundle is a folder in it.</summary>
+        string ExportRoot => string.IsNullOrEmpty(exportRoot) ? ModelBaker.DefaultExportRoot : exportRoot;
+    }
+}

@@ -1,0 +1,77 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using UnityEditor;
+using UnityEngine;
+
+namespace GPUAnimBaker.Editor
+{
+    /// <summary>Bakes several models in one go with the same options: the window's batch button and the command line.</summary>
+    static class BatchBaker
+    {
+        /// <summary>A request for <paramref name="source"/> with every Legacy clip included, each with its own loop setting.</summary>
+        public static BakeRequest DefaultRequest(ModelSource source, BakeSettings maps, MeshBuildSettings mesh, float sampleRate)
+        {
+            foreach (var clip in source.Facts.Clips) clip.SampleRate = sampleRate;
+            return new BakeRequest { Model = source.Facts, Maps = maps, Mesh = mesh };
+        }
+
+        /// <summary>
+        /// Bakes every model at <paramref name="paths"/>; a model that fails is logged and skipped. With
+        /// <paramref name="exportRoot"/>, each model's validation bundle goes to exportRoot/&lt;model&gt;.
+        /// Returns one line per failure (empty when all baked). Cancelling stops the batch.
+        /// </summary>
+        public static List<string> BakeAll(IList<string> paths, BakeSettings maps, MeshBuildSettings mesh, float sampleRate,
+            Shader shader, string exportRoot, bool normalize)
+        {
+            var failures = new List<string>();
+            try
+            {
+                for (var i = 0; i < paths.Count; i++)
+                {
+                    var path = paths[i];
+                    try
+                    {
+                        if (normalize) ModelNormalizer.Normalize(ModelPathOf(path));
+                        var asset = AssetDatabase.LoadAssetAtPath<GameObject>(path);
+                        if (asset == null) throw new BakeException(path, "no model or prefab at this path; pass a project path such as Assets/Models/Fox.fbx");
+                        var source = ModelReader.Read(asset);
+                        var job = new BakeJob
+                        {
+                            Source = source,
+                            Request = DefaultRequest(source, maps, mesh, sampleRate),
+                            Shader = shader,
+                            ExportFolder = exportRoot == null ? null : Path.Combine(exportRoot, OutputNames.ModelName(path))
+                        };
+                        var index = i;
+                        var outcome = ModelBaker.Bake(job, (info, done) => EditorUtility.DisplayCancelableProgressBar(
+                            $"GPU Anim Baker: model {index + 1} of {paths.Count}", path + ": " + info, (index + done) / paths.Count));
+                        Debug.Log($"GPU Anim Baker: baked {path}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
+                    }
+                    catch (BakeException e)
+                    {
+                        failures.Add(e.OneLine);
+                        Debug.LogError("GPU Anim Baker: " + e.OneLine);
+                    }
+                }
+            }
+            catch (OperationCanceledException e)
+            {
+                failures.Add(e.Message);
+            }
+            finally
+            {
+                EditorUtility.ClearProgressBar();
+            }
+            return failures;
+        }
+
+        static string ModelPathOf(string path)
+        {
+            var asset = AssetDatabase.LoadAssetAtPath<GameObject>(path);
+            var model = asset != null ? ModelNormalizer.ModelPathOf(asset) : null;
+            if (model == null) throw new BakeException(path, "has no model file to normalize; pass the model (FBX) or a prefab made from one");
+            return model;
+        }
+    }
+}

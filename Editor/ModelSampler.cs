@@ -1,0 +1,182 @@
+using System;
+using System.Collections.Generic;
+using UnityEngine;
+using UnityEngine.Rendering;
+using Object = UnityEngine.Object;
+
+namespace GPUAnimBaker.Editor
+{
+    /// <summary>
+    /// Samples a model: for each clip and frame, AnimationState.time, Animation.Sample, then
+    /// SkinnedMeshRenderer.BakeMesh of every skinned renderer, merged in the model's root space.
+    /// Works on a hidden instance; the asset is never changed.
+    /// </summary>
+    static class ModelSampler
+    {
+        /// <summary>The manifest's <c>source.tool</c> of bundles the Unity baker exports.</summary>
+        public const string SourceTool = "gpu-anim-baker-unity";
+
+        /// <summary>
+        /// Reports progress (0..1) with a line of text; returns true to cancel, which throws
+        /// OperationCanceledException before anything is written.
+        /// </summary>
+        public delegate bool Progress(string info, float done);
+
+        public static SampledModel Sample(ModelSource source, BakePlan plan, BakeSettings settings, Progress progress)
+        {
+            var instance = (GameObject)Object.Instantiate(source.Asset);
+            instance.hideFlags = HideFlags.HideAndDontSave;
+            var baked = new Mesh { hideFlags = HideFlags.HideAndDontSave };
+            try
+            {
+                var root = instance.transform;
+                root.position = Vector3.zero;
+                root.rotation = Quaternion.identity;
+                var sampled = new SampledModel { RootScale = root.localScale };
+                sampled.Input = new BakeInput { Name = plan.ModelName };
+                sampled.Input.Settings.Precision = settings.Precision;
+                sampled.Input.Settings.Layout = settings.Layout;
+                sampled.Input.Settings.MaxWidth = settings.MaxWidth;
+                sampled.Input.Settings.SampleRate = plan.SampleRate;
+                sampled.Input.Source.Tool = SourceTool;
+                sampled.Input.Source.Input = source.Facts.AssetPath;
+
+                var animation = instance.GetComponentInChildren<Animation>(true);
+                var renderers = ModelReader.SkinnedRenderers(instance);
+                var vertexCount = source.Facts.VertexCount;
+                long total = 0, done = 0;
+                foreach (var frames in plan.Frames) total += frames.Frames;
+
+                for (var c = 0; c < plan.Clips.Count; c++)
+                {
+                    var choice = plan.Clips[c];
+                    var state = animation[choice.Name];
+                    if (state == null)
+                        throw new BakeException(source.Facts.AssetPath, $"the Animation component has no clip '{choice.Name}'; re-import the model");
+                    var frames = plan.Frames[c];
+                    var clip = new ClipFrames { Name = choice.Name, Length = frames.Length, Loop = frames.Loop };
+                    animation.Stop();
+                    state.enabled = true;
+                    state.weight = 1f;
+                    // Clamp, so the final pose of a non-looping clip is sampled at its length, not wrapped to 0.
+                    state.wrapMode = WrapMode.ClampForever;
+                    for (var f = 0; f < frames.Frames; f++)
+                    {
+                        if (progress($"{choice.Name}: frame {f + 1} of {frames.Frames}", (float)done++ / total))
+                            throw new OperationCanceledException("the bake was cancelled; nothing was written");
+                        state.time = frames.TimeOf(f);
+                        animation.Sample();
+                        var xyz = new float[3 * vertexCount];
+                        var at = 0;
+                        foreach (var renderer in renderers)
+                        {
+                            renderer.BakeMesh(baked);
+                            if (baked.vertexCount != renderer.sharedMesh.vertexCount || at + 3 * baked.vertexCount > xyz.Length)
+                                throw new BakeException(renderer.name, "BakeMesh gave another vertex count than the mesh has; re-import the model");
+                            var matrix = ToRoot(root, renderer.transform);
+                            at = AppendPositions(baked, matrix, xyz, at);
+                            if (c == 0 && f == 0) sampled.Parts.Add(ReadPart(renderer, baked, matrix, source.Materials));
+                        }
+                        clip.Frames.Add(xyz);
+                        clip.FrameSources.Add($"{source.Facts.AssetPath} clip '{choice.Name}' frame {f}");
+                    }
+                    state.enabled = false;
+                    sampled.Input.Clips.Add(clip);
+                }
+                return sampled;
+            }
+            finally
+            {
+                Object.DestroyImmediate(baked);
+                Object.DestroyImmediate(instance);
+            }
+        }
+
+        /// <summary>
+        /// BakeMesh output to root space. BakeMesh(Mesh) bakes with the renderer's position and rotation
+        /// but not its scale (Unity 2019.4 to 6), so the renderer side has no scale.
+        /// </summary>
+        static Matrix4x4 ToRoot(Transform root, Transform renderer) =>
+            root.worldToLocalMatrix * Matrix4x4.TRS(renderer.position, renderer.rotation, Vector3.one);
+
+        static int AppendPositions(Mesh mesh, Matrix4x4 matrix, float[] xyz, int at)
+        {
+            foreach (var vertex in mesh.vertices)
+            {
+                var p = matrix.MultiplyPoint3x4(vertex);
+                xyz[at++] = p.x;
+                xyz[at++] = p.y;
+                xyz[at++] = p.z;
+            }
+            return at;
+        }
+
+        static MeshPart ReadPart(SkinnedMeshRenderer renderer, Mesh mesh, Matrix4x4 matrix, List<Material> materials)
+        {
+            var part = new MeshPart { Name = renderer.name, VertexCount = mesh.vertexCount };
+            var normals = mesh.normals;
+            if (normals.Length == part.VertexCount)
+            {
+                part.Normals = new float[3 * normals.Length];
+                for (var i = 0; i < normals.Length; i++)
+                {
+                    var n = matrix.MultiplyVector(normals[i]).normalized;
+                    part.Normals[3 * i] = n.x;
+                    part.Normals[3 * i + 1] = n.y;
+                    part.Normals[3 * i + 2] = n.z;
+                }
+            }
+            var tangents = mesh.tangents;
+            if (tangents.Length == part.VertexCount)
+            {
+                part.Tangents = new float[4 * tangents.Length];
+                for (var i = 0; i < tangents.Length; i++)
+                {
+                    var t = matrix.MultiplyVector(new Vector3(tangents[i].x, tangents[i].y, tangents[i].z)).normalized;
+                    part.Tangents[4 * i] = t.x;
+                    part.Tangents[4 * i + 1] = t.y;
+                    part.Tangents[4 * i + 2] = t.z;
+                    part.Tangents[4 * i + 3] = tangents[i].w;
+                }
+            }
+            var colors = mesh.colors;
+            if (colors.Length == part.VertexCount)
+            {
+                part.Colors = new float[4 * colors.Length];
+                for (var i = 0; i < colors.Length; i++)
+                {
+                    part.Colors[4 * i] = colors[i].r;
+                    part.Colors[4 * i + 1] = colors[i].g;
+                    part.Colors[4 * i + 2] = colors[i].b;
+                    part.Colors[4 * i + 3] = colors[i].a;
+                }
+            }
+            var uvs = new List<Vector4>();
+            for (var channel = 0; channel < 8; channel++)
+            {
+                var attribute = VertexAttribute.TexCoord0 + channel;
+                if (!mesh.HasVertexAttribute(attribute)) continue;
+                var dimension = mesh.GetVertexAttributeDimension(attribute);
+                mesh.GetUVs(channel, uvs);
+                if (uvs.Count != part.VertexCount) continue;
+                var data = new float[dimension * uvs.Count];
+                for (var i = 0; i < uvs.Count; i++)
+                    for (var d = 0; d < dimension; d++)
+                        data[dimension * i + d] = uvs[i][d];
+                part.Uvs[channel] = data;
+                part.UvDimensions[channel] = dimension;
+            }
+
+            var slots = renderer.sharedMaterials;
+            // Unity draws submesh s with material s; a submesh with no material is not drawn.
+            for (var s = 0; s < mesh.subMeshCount && s < slots.Length; s++)
+            {
+                if (mesh.GetTopology(s) != MeshTopology.Triangles)
+                    throw new BakeException(renderer.name, $"submesh {s} is {mesh.GetTopology(s)}, not triangles; import the mesh as triangles");
+                part.Submeshes.Add(mesh.GetTriangles(s));
+                part.Materials.Add(materials.IndexOf(slots[s]));
+            }
+            return part;
+        }
+    }
+}

@@ -1,0 +1,76 @@
+using System.Globalization;
+using System.Text;
+
+namespace GPUAnimBaker
+{
+    /// <summary>The plan a bake window shows before baking: file names, map sizes and memory.</summary>
+    public static class BakePlanSummary
+    {
+        /// <summary>
+        /// Plain text, one fact a line. With <paramref name="ownership"/>, each file says whether it is
+        /// new or updated in place.
+        /// </summary>
+        public static string Describe(BakeRequest request, BakePlan plan, OwnershipPlan ownership = null)
+        {
+            var layout = plan.Layout;
+            var mesh = request.Mesh;
+            var text = new StringBuilder();
+            text.AppendLine($"{plan.ModelName}: {layout.VertexCount} vertices x {Count(mesh.Copies, "copy", "copies")}, " +
+                            $"{Count(plan.Clips.Count, "clip", "clips")}, {layout.Precision.ToName()}, {layout.Layout.ToName()}, " +
+                            $"{(plan.Uses32BitIndices ? "32" : "16")}-bit indices");
+            text.AppendLine("Clips:");
+            for (var i = 0; i < plan.Clips.Count; i++)
+            {
+                var frames = plan.Frames[i];
+                text.AppendLine(string.Format(CultureInfo.InvariantCulture, "  {0}: {1} frames, {2:0.###} s, {3}",
+                    plan.Clips[i].Name, frames.Frames, frames.Length, frames.Loop ? "loop" : "once"));
+            }
+            text.AppendLine("Maps:");
+            var filter = MapSampling.Filter(layout.Precision, layout.RowsPerFrame) == MapFilter.Bilinear ? "bilinear" : "point";
+            var perTexel = layout.Precision == Precision.Half ? 8 : 3;
+            foreach (var map in layout.Maps)
+                text.AppendLine($"  {map.Name}: {map.Width} x {map.Height}, {Count(map.Files.Length, "texture", "textures")}, " +
+                                $"{Bytes((long)map.Width * map.Height * perTexel * map.Files.Length)}, {filter}");
+            var meshBytes = MeshBytes(request, plan);
+            text.AppendLine($"Mesh: {(long)layout.VertexCount * mesh.Copies} vertices, keeps {MeshChannelNames.Describe(mesh.Keep)} " +
+                            $"(uv3 = vertex id, copy), about {Bytes(meshBytes)}");
+            text.AppendLine($"Memory: maps {Bytes(layout.TextureBytes)} + mesh {Bytes(meshBytes)} = {Bytes(layout.TextureBytes + meshBytes)}");
+            text.AppendLine("Files:");
+            foreach (var output in plan.Outputs)
+            {
+                var state = "";
+                if (ownership != null && ownership.Actions.TryGetValue(output.Path, out var action))
+                    state = action == OutputAction.Update ? " (update in place)" : " (new)";
+                text.AppendLine("  " + output.Path + state);
+            }
+            if (ownership != null)
+                foreach (var stale in ownership.Stale)
+                    text.AppendLine("  " + stale + " (from an earlier bake, deleted)");
+            return text.ToString();
+        }
+
+        /// <summary>Bytes of the baked mesh: vertex attributes of every copy and the index buffer.</summary>
+        public static long MeshBytes(BakeRequest request, BakePlan plan)
+        {
+            var keep = request.Mesh.Keep;
+            long stride = 12 + 8; // position, uv3 (id, copy)
+            if ((keep & MeshChannels.Normals) != 0) stride += 12;
+            if ((keep & MeshChannels.Tangents) != 0) stride += 16;
+            if ((keep & MeshChannels.Colors) != 0) stride += 16;
+            foreach (var channel in MeshChannelNames.All)
+                if (channel.UvChannel() >= 0 && (keep & channel) != 0) stride += 8;
+            var copies = request.Mesh.Copies;
+            return stride * plan.Layout.VertexCount * copies + (long)request.Model.IndexCount * copies * (plan.Uses32BitIndices ? 4 : 2);
+        }
+
+        /// <summary>"512 B", "40.5 KiB", "1.6 MiB".</summary>
+        public static string Bytes(long bytes)
+        {
+            if (bytes < 1024) return bytes + " B";
+            if (bytes < 1024 * 1024) return (bytes / 1024.0).ToString("0.0", CultureInfo.InvariantCulture) + " KiB";
+            return (bytes / (1024.0 * 1024.0)).ToString("0.0", CultureInfo.InvariantCulture) + " MiB";
+        }
+
+        static string Count(int n, string one, string many) => n + " " + (n == 1 ? one : many);
+    }
+}

@@ -1,0 +1,120 @@
+using System.Collections.Generic;
+using System.Globalization;
+
+namespace GPUAnimBaker
+{
+    /// <summary>
+    /// Options of the batch-mode entry point (<c>-executeMethod GPUAnimBaker.Editor.GPUAnimCommandLine.Bake</c>).
+    /// Arguments that do not start with <c>-gpuanim-</c> belong to Unity and are skipped.
+    /// </summary>
+    public sealed class CommandLineOptions
+    {
+        public const string Usage =
+            "Unity -batchmode -projectPath PROJECT -executeMethod GPUAnimBaker.Editor.GPUAnimCommandLine.Bake\n" +
+            "  -gpuanim-model Assets/Path/Model.fbx    a model or prefab to bake; repeat for several\n" +
+            "  -gpuanim-precision rgb24|rgb24-axis|rgb24x2|half   (default rgb24)\n" +
+            "  -gpuanim-layout per-clip|atlas          (default per-clip)\n" +
+            "  -gpuanim-max-width N                    (default 2048)\n" +
+            "  -gpuanim-copies N                       afterimage copies, 1 = no trail (default 1)\n" +
+            "  -gpuanim-trail-offset X,Y,Z             largest offset between two copies, for bounds (default 0,0,0)\n" +
+            "  -gpuanim-keep normals,uv,...|none       mesh channels to keep (default uv)\n" +
+            "  -gpuanim-sample-rate FPS                sample-rate override for every clip (default: each clip's rate)\n" +
+            "  -gpuanim-16bit-only                     refuse meshes that need 32-bit indices\n" +
+            "  -gpuanim-shader NAME                    shader of the baked materials (default GPUAnimBaker/Unlit; URP: GPUAnimBaker/URP/Unlit)\n" +
+            "  -gpuanim-normalize                      mark the models for the import rules and re-import them first\n" +
+            "  -gpuanim-export FOLDER                  also write a validation bundle per model to FOLDER/<model> (outside Assets)\n" +
+            "Every clip of each model is baked; a clip loops when its wrap mode or loop time says so.";
+
+        const string Prefix = "-gpuanim-";
+        const string Subject = "command line";
+
+        public readonly List<string> Models = new List<string>();
+        public readonly BakeSettings Maps = new BakeSettings();
+        public readonly MeshBuildSettings Mesh = new MeshBuildSettings();
+        public float SampleRate;
+        public bool Normalize;
+
+        /// <summary>Shader of the baked materials, by name.</summary>
+        public string ShaderName = ShaderNames.Unlit;
+
+        /// <summary>Folder the validation bundles go to, or null for none.</summary>
+        public string ExportFolder;
+
+        /// <summary>Reads the <c>-gpuanim-</c> options of <paramref name="args"/>; throws <see cref="BakeException"/> on a bad one.</summary>
+        public static CommandLineOptions Parse(IList<string> args)
+        {
+            var options = new CommandLineOptions();
+            for (var i = 0; i < args.Count; i++)
+            {
+                var name = args[i];
+                if (!name.StartsWith(Prefix)) continue;
+                switch (name)
+                {
+                    case "-gpuanim-normalize": options.Normalize = true; continue;
+                    case "-gpuanim-16bit-only": options.Mesh.Allow32BitIndices = false; continue;
+                }
+                if (i + 1 >= args.Count || args[i + 1].StartsWith(Prefix))
+                    throw new BakeException(Subject, $"{name} needs a value\n{Usage}");
+                var value = args[++i];
+                switch (name)
+                {
+                    case "-gpuanim-model":
+                        options.Models.Add(value);
+                        break;
+                    case "-gpuanim-precision":
+                        if (!PrecisionNames.TryParse(value, out options.Maps.Precision))
+                            throw new BakeException(Subject, $"unknown precision '{value}'; use one of {PrecisionNames.AllNames}");
+                        break;
+                    case "-gpuanim-layout":
+                        if (!LayoutNames.TryParse(value, out options.Maps.Layout))
+                            throw new BakeException(Subject, $"unknown layout '{value}'; use one of {LayoutNames.AllNames}");
+                        break;
+                    case "-gpuanim-max-width":
+                        options.Maps.MaxWidth = Int(name, value);
+                        break;
+                    case "-gpuanim-copies":
+                        options.Mesh.Copies = Int(name, value);
+                        break;
+                    case "-gpuanim-trail-offset":
+                        var xyz = value.Split(',');
+                        if (xyz.Length != 3) throw new BakeException(Subject, $"{name} takes X,Y,Z, not '{value}'");
+                        options.Mesh.TrailOffsetX = Float(name, xyz[0]);
+                        options.Mesh.TrailOffsetY = Float(name, xyz[1]);
+                        options.Mesh.TrailOffsetZ = Float(name, xyz[2]);
+                        break;
+                    case "-gpuanim-keep":
+                        if (!MeshChannelNames.TryParse(value, out options.Mesh.Keep, out var error)) throw new BakeException(Subject, error);
+                        break;
+                    case "-gpuanim-sample-rate":
+                        options.SampleRate = Float(name, value);
+                        if (options.SampleRate <= 0f) throw new BakeException(Subject, $"{name} must be greater than 0");
+                        break;
+                    case "-gpuanim-shader":
+                        options.ShaderName = value;
+                        break;
+                    case "-gpuanim-export":
+                        options.ExportFolder = value;
+                        break;
+                    default:
+                        throw new BakeException(Subject, $"unknown option {name}\n{Usage}");
+                }
+            }
+            if (options.Models.Count == 0) throw new BakeException(Subject, "no model to bake; pass -gpuanim-model Assets/Path/Model.fbx\n" + Usage);
+            return options;
+        }
+
+        static int Int(string name, string value)
+        {
+            if (!int.TryParse(value, NumberStyles.Integer, CultureInfo.InvariantCulture, out var n))
+                throw new BakeException(Subject, $"{name} takes a whole number, not '{value}'");
+            return n;
+        }
+
+        static float Float(string name, string value)
+        {
+            if (!float.TryParse(value.Trim(), NumberStyles.Float, CultureInfo.InvariantCulture, out var f) || float.IsNaN(f) || float.IsInfinity(f))
+                throw new BakeException(Subject, $"{name} takes a number, not '{value}'");
+            return f;
+        }
+    }
+}

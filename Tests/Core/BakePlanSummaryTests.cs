@@ -1,0 +1,68 @@
+using NUnit.Framework;
+
+namespace GPUAnimBaker.Tests
+{
+    public class BakePlanSummaryTests
+    {
+        static BakeRequest Request()
+        {
+            var request = new BakeRequest();
+            request.Model.AssetPath = "Assets/Fox.fbx";
+            request.Model.SkinnedRenderers = 1;
+            request.Model.VertexCount = 1728;
+            request.Model.IndexCount = 1000;
+            request.Model.HasAnimation = true;
+            request.Model.Materials.Add("Fox_Material");
+            request.Model.Clips.Add(new ClipChoice { Name = "Run", Length = 1.1583333f, FrameRate = 60f, Loop = true });
+            request.Model.Clips.Add(new ClipChoice { Name = "Die", Length = 2f, FrameRate = 60f });
+            request.Maps.Layout = Layout.Atlas;
+            return request;
+        }
+
+        [Test]
+        public void Describe_ShowsFileNamesMapSizesAndMemory()
+        {
+            var request = Request();
+            var plan = request.Plan();
+            var text = BakePlanSummary.Describe(request, plan);
+            StringAssert.Contains("Fox: 1728 vertices x 1 copy, 2 clips, rgb24, atlas, 16-bit indices", text);
+            StringAssert.Contains("Run: 64 frames, 1.158 s, loop", text);
+            StringAssert.Contains("Die: 128 frames, 2 s, once", text);
+            StringAssert.Contains("Fox_Atlas_AnimMap_RGB24: 1728 x 192, 1 texture, 972.0 KiB, bilinear", text);
+            StringAssert.Contains("Mesh: 1728 vertices, keeps uv (uv3 = vertex id, copy)", text);
+            StringAssert.Contains("Memory: maps 972.0 KiB", text);
+            StringAssert.Contains("Assets/Fox/Fox_Atlas_AnimMap_RGB24.asset", text);
+            StringAssert.Contains("Assets/Fox/Fox_GPUAnim.prefab", text);
+        }
+
+        [Test]
+        public void Describe_WithOwnership_SaysNewUpdatedOrDeleted()
+        {
+            var request = Request();
+            var plan = request.Plan();
+            var ownership = new OwnershipPlan();
+            foreach (var output in plan.Outputs) ownership.Actions[output.Path] = OutputAction.Create;
+            ownership.Actions["Assets/Fox/Fox_GPUAnim.prefab"] = OutputAction.Update;
+            ownership.Stale.Add("Assets/Fox/Fox_Run_AnimMap_RGB24.asset");
+            var text = BakePlanSummary.Describe(request, plan, ownership);
+            StringAssert.Contains("Assets/Fox/Fox_AnimMesh.asset (new)", text);
+            StringAssert.Contains("Assets/Fox/Fox_GPUAnim.prefab (update in place)", text);
+            StringAssert.Contains("Assets/Fox/Fox_Run_AnimMap_RGB24.asset (from an earlier bake, deleted)", text);
+        }
+
+        [Test]
+        public void MeshBytes_CountsKeptChannelsCopiesAndIndexWidth()
+        {
+            var request = Request();
+            request.Mesh.Copies = 2;
+            request.Mesh.Keep = MeshChannels.Uv | MeshChannels.Normals;
+            // Per vertex: position 12 + uv3 8 + uv 8 + normal 12 = 40 bytes; 16-bit indices.
+            Assert.AreEqual(40L * 1728 * 2 + 1000L * 2 * 2, BakePlanSummary.MeshBytes(request, request.Plan()));
+        }
+
+        [TestCase(512L, "512 B")]
+        [TestCase(41472L, "40.5 KiB")]
+        [TestCase(1677722L, "1.6 MiB")]
+        public void Bytes_Readable(long bytes, string text) => Assert.AreEqual(text, BakePlanSummary.Bytes(bytes));
+    }
+}

@@ -1,0 +1,55 @@
+// Test-only stubs: Legacy animation. Each member verified in UnityCsReference 2019.4.41f1 and 6000.0.22f1.
+using System;
+
+namespace UnityEngine
+{
+    // Runtime/Export/Animation/AnimationCurve.bindings.cs
+    public enum WrapMode
+    {
+        Once = 1,
+        Loop = 2,
+        PingPong = 4,
+        Default = 0,
+        ClampForever = 8,
+        Clamp = 1
+    }
+
+    // Runtime/Export/Scripting/TrackedReference.cs
+    public class TrackedReference
+    {
+    }
+
+    // 2019.4: artifacts/generated/OldBindingsForCsProjects/Animation/AnimationsBindings.gen.cs;
+    // 6000: Modules/Animation/ScriptBindings/Animation.bindings.cs
+    public sealed class Animation : Behaviour
+    {
+        public AnimationState this[string name] { get { throw new NotImplementedException(); } }
+        public void Stop() { throw new NotImplementedException(); }
+        public void Sample() { throw new NotImplementedException(); }
+    }
+
+    // 2019.4: artifacts/generated/OldBindingsForCsProjects/Animation/AnimationsBindings.gen.cs;
+    // 6000: Modules/Animation/ScriptBindings/Animation.bindings.cs
+    public sealed class AnimationState : TrackedReference
+    {
+        public bool enabled { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+        public float weight { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+        public WrapMode wrapMode { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+        public float time { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+    }
+
+    // Modules/Animation/ScriptBindings/Motion.bindings.cs
+    public class Motion : Object
+    {
+        public bool isLooping { get { throw new NotImplementedException(); } }
+    }
+
+    // Modules/Animation/ScriptBindings/AnimationClip.bindings.cs
+    public sealed class AnimationClip : Motion
+    {
+        public float length { get { throw new NotImplementedException(); } }
+        public float frameRate { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+        public WrapMode wrapMode { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+        public bool legacy { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+    }
+}
