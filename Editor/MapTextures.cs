@@ -20,5 +20,21 @@ namespace GPUAnimBaker.Editor
             texture.Apply(false, false);
             return texture;
         }
+
+        /// <summary>PNG bytes of RGB24 texel data, encoded by Unity (the validation export's maps).</summary>
+        public static byte[] EncodePng(int width, int height, byte[] texels)
+        {
+            var texture = new Texture2D(width, height, TextureFormat.RGB24, false, true);
+            try
+            {
+                texture.LoadRawTextureData(texels);
+                texture.Apply(false, false);
+                return texture.EncodeToPNG();
+            }
+            finally
+            {
+                Object.DestroyImmediate(texture);
+            }
+        }
     }
 }

@@ -38,7 +38,7 @@ namespace GPUAnimBaker.Editor
             var result = Baker.Bake(sampled.Input);
             var baked = MeshBuilder.Build(facts.AssetPath, sampled.Parts, sampled.Input.Clips[0].Frames[0], result.Bounds, request.Mesh);
             // The export first: it refuses a folder that is not a bundle before any asset is written.
-            if (job.ExportFolder != null) BundleWriter.Write(job.ExportFolder, sampled.Input, result);
+            if (job.ExportFolder != null) BundleWriter.Write(job.ExportFolder, sampled.Input, result, MapTextures.EncodePng);
 
             var outcome = BakeAssetWriter.Write(job, plan, ownership, sampled, result, baked);
             outcome.Summary = BakePlanSummary.Describe(request, plan, ownership);

@@ -13,10 +13,13 @@ namespace GPUAnimBaker
     public static class BundleWriter
     {
         /// <summary>
-        /// Writes <paramref name="outDir"/>. <paramref name="writeReference"/>(clip, frame, path) writes one
+        /// Writes <paramref name="outDir"/>. <paramref name="encodePng"/>(width, height, texels) encodes an RGB24
+        /// map (texel order, row 0 at the bottom) as PNG with a library of the host: Unity's EncodeToPNG,
+        /// or System.Drawing offline. <paramref name="writeReference"/>(clip, frame, path) writes one
         /// reference frame; when null, each frame is written as OBJ from the positions that were baked.
         /// </summary>
-        public static void Write(string outDir, BakeInput input, BakeResult result, Action<int, int, string> writeReference = null)
+        public static void Write(string outDir, BakeInput input, BakeResult result, Func<int, int, byte[], byte[]> encodePng,
+            Action<int, int, string> writeReference = null)
         {
             outDir = Path.GetFullPath(outDir.TrimEnd(Path.DirectorySeparatorChar, '/'));
             RequireReplaceable(outDir);
@@ -27,7 +30,7 @@ namespace GPUAnimBaker
             try
             {
                 Directory.CreateDirectory(staging);
-                WriteContents(staging, input, result, writeReference);
+                WriteContents(staging, input, result, encodePng, writeReference);
                 Replace(staging, outDir);
             }
             catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
@@ -42,7 +45,8 @@ namespace GPUAnimBaker
             }
         }
 
-        static void WriteContents(string dir, BakeInput input, BakeResult result, Action<int, int, string> writeReference)
+        static void WriteContents(string dir, BakeInput input, BakeResult result, Func<int, int, byte[], byte[]> encodePng,
+            Action<int, int, string> writeReference)
         {
             var plan = result.Plan;
             for (var m = 0; m < plan.Maps.Length; m++)
@@ -55,7 +59,7 @@ namespace GPUAnimBaker
                         using (var stream = File.Create(path))
                             NpyWriter.WriteHalfMap(stream, map.Width, map.Height, result.Maps[m][f]);
                     else
-                        File.WriteAllBytes(path, PngEncoder.EncodeRgb24(map.Width, map.Height, result.Maps[m][f]));
+                        File.WriteAllBytes(path, encodePng(map.Width, map.Height, result.Maps[m][f]));
                 }
             }
             for (var c = 0; c < input.Clips.Count; c++)

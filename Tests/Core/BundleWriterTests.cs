@@ -8,6 +8,9 @@ namespace GPUAnimBaker.Tests
     {
         string root;
 
+        // The host's PNG library is not the writer's business: these tests only need bytes per map.
+        static byte[] FakePng(int width, int height, byte[] texels) => new byte[] { (byte)width, (byte)height };
+
         [SetUp]
         public void SetUp()
         {
@@ -39,7 +42,7 @@ namespace GPUAnimBaker.Tests
         {
             var input = Input(Precision.Rgb24x2);
             var outDir = Path.Combine(root, "Fox");
-            BundleWriter.Write(outDir, input, Baker.Bake(input));
+            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
             Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGB24x2_Hi.png", "Fox_Run_AnimMap_RGB24x2_Lo.png", "manifest.json", "reference" },
                 Listing(outDir));
             Assert.AreEqual("v 1 1 2\nv 3.25 -4 6\n", File.ReadAllText(Path.Combine(outDir, "reference/Run/0001.obj")));
@@ -52,7 +55,7 @@ namespace GPUAnimBaker.Tests
         {
             var input = Input(Precision.Half);
             var outDir = Path.Combine(root, "Fox");
-            BundleWriter.Write(outDir, input, Baker.Bake(input));
+            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
             Assert.IsTrue(File.Exists(Path.Combine(outDir, "Fox_Run_AnimMap_RGBAHalf.npy")));
         }
 
@@ -61,7 +64,7 @@ namespace GPUAnimBaker.Tests
         {
             var input = Input(Precision.Rgb24);
             var outDir = Path.Combine(root, "Fox");
-            BundleWriter.Write(outDir, input, Baker.Bake(input), (c, f, path) => File.WriteAllText(path, $"# clip {c} frame {f}\n"));
+            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng, (c, f, path) => File.WriteAllText(path, $"# clip {c} frame {f}\n"));
             Assert.AreEqual("# clip 0 frame 1\n", File.ReadAllText(Path.Combine(outDir, "reference/Run/0001.obj")));
         }
 
@@ -70,9 +73,9 @@ namespace GPUAnimBaker.Tests
         {
             var outDir = Path.Combine(root, "Fox");
             var input = Input(Precision.Rgb24);
-            BundleWriter.Write(outDir, input, Baker.Bake(input));
+            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
             input = Input(Precision.Half);
-            BundleWriter.Write(outDir, input, Baker.Bake(input));
+            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
             Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGBAHalf.npy", "manifest.json", "reference" }, Listing(outDir));
         }
 
@@ -83,7 +86,7 @@ namespace GPUAnimBaker.Tests
             Directory.CreateDirectory(outDir);
             File.WriteAllText(Path.Combine(outDir, "notes.txt"), "my work");
             var input = Input(Precision.Rgb24);
-            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input)));
+            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng));
             StringAssert.Contains("not a bundle", e.Message);
             Assert.AreEqual(new[] { "notes.txt" }, Listing(outDir));
         }
@@ -92,7 +95,7 @@ namespace GPUAnimBaker.Tests
         public void Write_ParentMissing_Throws()
         {
             var input = Input(Precision.Rgb24);
-            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(Path.Combine(root, "no/such/Fox"), input, Baker.Bake(input)));
+            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(Path.Combine(root, "no/such/Fox"), input, Baker.Bake(input), FakePng));
             StringAssert.Contains("parent does not exist", e.Message);
         }
 

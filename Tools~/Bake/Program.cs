@@ -47,7 +47,7 @@ namespace GPUAnimBaker.Offline
             {
                 var input = LoadJob(job, out var referenceFiles);
                 var result = Baker.Bake(input);
-                BundleWriter.Write(outDir, input, result, (c, f, path) => File.Copy(referenceFiles[c][f], path));
+                BundleWriter.Write(outDir, input, result, PngWriter.EncodeRgb24, (c, f, path) => File.Copy(referenceFiles[c][f], path));
                 Report(outDir, input, result);
                 return 0;
             }
