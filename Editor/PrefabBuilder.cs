@@ -34,12 +34,12 @@ namespace GPUAnimBaker.Editor
             }
         }
 
-        /// <summary>
-        /// Seam for issue 5: once GPUAnimPlayer exists, add it here (if the root has none) and set its
-        /// data to <paramref name="data"/>, so the prefab plays with no further setup.
-        /// </summary>
+        /// <summary>Adds a GPUAnimPlayer (if the root has none) playing <paramref name="data"/>, so the prefab plays as it is.</summary>
         static void AttachPlayer(GameObject root, GPUAnimData data)
         {
+            var player = root.GetComponent<GPUAnimPlayer>();
+            if (player == null) player = root.AddComponent<GPUAnimPlayer>();
+            player.Data = data;
         }
     }
 }

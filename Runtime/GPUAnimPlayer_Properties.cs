@@ -1,0 +1,77 @@
+using UnityEngine;
+using UnityEngine.Events;
+
+namespace GPUAnimBaker
+{
+    public sealed partial class GPUAnimPlayer
+    {
+        [SerializeField, Tooltip("The baked animation: clip table, maps and materials.")]
+        GPUAnimData data;
+
+        [SerializeField, Tooltip("Clip played on enable; empty plays the first clip.")]
+        string clip = "";
+
+        [SerializeField, Tooltip("Playback speed; 0 holds the pose, negative plays backwards.")]
+        float speed = 1f;
+
+        [SerializeField, Tooltip("Each play starts at a random point up to this many seconds into the clip, so a crowd does not move in step.")]
+        float randomStartOffset;
+
+        [SerializeField, Tooltip("Fade-in after Play, seconds.")]
+        float fadeIn = 0.2f;
+
+        [SerializeField, Tooltip("Fade-out after End, seconds.")]
+        float fadeOut = 0.2f;
+
+        [SerializeField, Tooltip("Cross-fade when switching clips with CrossFade, seconds.")]
+        float crossFade = 0.25f;
+
+        [SerializeField, Tooltip("Play when the component is enabled.")]
+        bool playOnEnable = true;
+
+        [SerializeField, Tooltip("Play in real time, whatever the time scale (at time scale 0 the effect stands still).")]
+        bool unscaledTime;
+
+        [SerializeField, Tooltip("What to do with this GameObject once faded out.")]
+        StopAction stopAction = StopAction.None;
+
+        [SerializeField, Tooltip("Raised once faded out (after End) or stopped.")]
+        UnityEvent stopped = new UnityEvent();
+
+        /// <summary>The baked animation this player plays.</summary>
+        public GPUAnimData Data
+        {
+            get => data;
+            set => data = value;
+        }
+
+        /// <summary>Clip played on enable.</summary>
+        public string ClipName
+        {
+            get => clip;
+            set => clip = value ?? "";
+        }
+
+        /// <summary>Playback speed; changing it keeps the pose.</summary>
+        public float Speed
+        {
+            get => speed;
+            set
+            {
+                speed = value;
+                if (machine != null) Command(m => m.SetSpeed(Now, value));
+            }
+        }
+
+        public float FadeIn { get => fadeIn; set => fadeIn = Mathf.Max(0f, value); }
+        public float FadeOut { get => fadeOut; set => fadeOut = Mathf.Max(0f, value); }
+        public float CrossFadeDuration { get => crossFade; set => crossFade = Mathf.Max(0f, value); }
+        public float RandomStartOffset { get => randomStartOffset; set => randomStartOffset = Mathf.Max(0f, value); }
+        public bool PlayOnEnable { get => playOnEnable; set => playOnEnable = value; }
+        public bool UnscaledTime { get => unscaledTime; set => unscaledTime = value; }
+        public StopAction StopAction { get => stopAction; set => stopAction = value; }
+
+        /// <summary>Raised once faded out (after End) or stopped, in the inspector's list.</summary>
+        public UnityEvent OnStopped => stopped;
+    }
+}
