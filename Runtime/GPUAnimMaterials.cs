@@ -30,6 +30,27 @@ namespace GPUAnimBaker
         }
 
         /// <summary>
+        /// Sets the keywords and render state of <paramref name="settings"/> (one keyword per group,
+        /// blend factors, ZWrite, channel mask, queue, RenderType), as the material panel does.
+        /// </summary>
+        public static void ApplySettings(Material material, MaterialSettings settings)
+        {
+            var state = MaterialSetup.Apply(settings);
+            foreach (var keyword in state.DisabledKeywords) material.DisableKeyword(keyword);
+            foreach (var keyword in state.EnabledKeywords) material.EnableKeyword(keyword);
+            material.SetFloat("_SrcBlend", state.SrcBlend);
+            material.SetFloat("_DstBlend", state.DstBlend);
+            material.SetFloat("_ZWrite", state.ZWrite);
+            material.SetFloat("_ColorMask", state.ColorMask);
+            material.SetOverrideTag("RenderType", state.RenderType);
+            material.renderQueue = state.RenderQueue;
+        }
+
+        /// <summary>The settings a material's keywords and render state express.</summary>
+        public static MaterialSettings ReadSettings(Material material) =>
+            MaterialSetup.Read(material.shaderKeywords, (int)material.GetFloat("_ColorMask"), material.renderQueue);
+
+        /// <summary>
         /// Sets everything a bake decides (the "Material properties" of Documentation~/bundle-format.md)
         /// for playing clip <paramref name="clip"/> of <paramref name="data"/>.
         /// </summary>
@@ -43,7 +64,11 @@ namespace GPUAnimBaker
             material.SetVector(AnimClipId, row.ShaderVector);
             material.SetFloat(AnimLengthId, row.Length);
             material.SetFloat(CopyCountId, data.Copies);
-            SetPrecision(material, data.Precision);
+            // Keep what an artist chose on a re-baked material; a new one gets a consistent set.
+            var settings = MaterialSetup.IsConsistent(material.shaderKeywords) ? ReadSettings(material) : new MaterialSettings();
+            if (!MaterialSetup.IsConsistent(material.shaderKeywords) && data.Copies > 1) settings.DisplayMode = AnimDisplayMode.Trail;
+            settings.Precision = data.Precision;
+            ApplySettings(material, settings);
         }
     }
 }

@@ -79,4 +79,5 @@ Shader "GPUAnimBaker/Unlit"
         }
     }
     FallBack Off
+    CustomEditor "GPUAnimBaker.Editor.GPUAnimShaderGUI"
 }

@@ -106,4 +106,5 @@ Shader "GPUAnimBaker/URP/Unlit"
         }
     }
     FallBack Off
+    CustomEditor "GPUAnimBaker.Editor.GPUAnimShaderGUI"
 }

@@ -111,3 +111,11 @@ def test_names_shared_with_the_baker_exist_in_the_shaders():
         assert set(constants) <= declared, pipeline
         for keyword in keywords:
             assert keyword in path.read_text(), (pipeline, keyword)
+
+
+@pytest.mark.parametrize("pipeline", sorted(SHADER_FILES))
+def test_custom_editor_is_the_packages_shader_gui(pipeline):
+    editor = re.search(r'CustomEditor\s+"([\w.]+)"', SHADER_FILES[pipeline].read_text()).group(1)
+    namespace, _, name = editor.rpartition(".")
+    source = (REPO_ROOT / "Editor" / (name + ".cs")).read_text()
+    assert "namespace %s" % namespace in source and "class %s : ShaderGUI" % name in source

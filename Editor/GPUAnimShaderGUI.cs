@@ -1,0 +1,185 @@
+using System;
+using System.Linq;
+using UnityEditor;
+using UnityEngine;
+
+namespace GPUAnimBaker.Editor
+{
+    /// <summary>
+    /// The material panel of the GPU Anim Baker shaders (the seed's panel), in English or Simplified
+    /// Chinese. It sets every keyword and render state through <see cref="MaterialSetup"/>, on every
+    /// selected material at once, so artists never type a keyword or a sampler param.
+    /// </summary>
+    public sealed class GPUAnimShaderGUI : ShaderGUI
+    {
+        const string LanguageKey = "GPUAnimBaker.Language";
+        static readonly string[] LanguageChoices = { "Auto", "English", "ChineseSimplified" };
+        static readonly string[] LanguageLabels = { "Auto / 自动", "English", "简体中文" };
+        static bool defaultInspector;
+        static bool showKeywords;
+        static bool editSamplerParams;
+
+        GuiLanguage language;
+
+        string T(string key) => GuiText.Get(key, language);
+
+        public override void OnGUI(MaterialEditor materialEditor, MaterialProperty[] properties)
+        {
+            var materials = materialEditor.targets.OfType<Material>().ToArray();
+            if (materials.Length == 0) return;
+            var choice = EditorPrefs.GetString(LanguageKey, "Auto");
+            language = GuiText.Resolve(choice, EditorPrefs.GetString("Editor.kEditorLocale", "English"));
+
+            var chosen = EditorGUILayout.Popup(T("language"), Math.Max(0, Array.IndexOf(LanguageChoices, choice)), LanguageLabels);
+            if (LanguageChoices[chosen] != choice) EditorPrefs.SetString(LanguageKey, LanguageChoices[chosen]);
+
+            if (defaultInspector)
+            {
+                if (GUILayout.Button(T("customInspector"))) defaultInspector = false;
+                materialEditor.PropertiesDefaultGUI(properties);
+                return;
+            }
+
+            EditorGUILayout.LabelField(T("title"), EditorStyles.boldLabel);
+            DrawModes(materialEditor, materials);
+            DrawColor(materialEditor, properties);
+            DrawAnimation(materialEditor, materials, properties);
+            DrawAfterimage(materialEditor, materials, properties);
+            DrawButtons(materials);
+        }
+
+        void DrawModes(MaterialEditor editor, Material[] materials)
+        {
+            var settings = GPUAnimMaterials.ReadSettings(materials[0]);
+            var mixed = materials.Any(m => !SameModes(GPUAnimMaterials.ReadSettings(m), settings));
+            EditorGUI.showMixedValue = mixed;
+            EditorGUI.BeginChangeCheck();
+            var next = settings.Clone();
+            next.PlayMode = (AnimPlayMode)EditorGUILayout.Popup(T("playMode"), (int)settings.PlayMode, GuiText.Options<AnimPlayMode>("playMode", language));
+            next.DisplayMode = (AnimDisplayMode)EditorGUILayout.Popup(T("displayMode"), (int)settings.DisplayMode, GuiText.Options<AnimDisplayMode>("displayMode", language));
+            next.BlendMode = (AnimBlendMode)EditorGUILayout.Popup(T("blendMode"), (int)settings.BlendMode, GuiText.Options<AnimBlendMode>("blendMode", language));
+            var masks = (ChannelMask[])Enum.GetValues(typeof(ChannelMask));
+            var mask = EditorGUILayout.Popup(T("channelMask"), Math.Max(0, Array.IndexOf(masks, settings.ChannelMask)), GuiText.Options<ChannelMask>("channelMask", language));
+            next.ChannelMask = masks[mask];
+            // The blend mode's queue stays automatic until a queue is typed in.
+            var shownQueue = MaterialSetup.Apply(settings).RenderQueue;
+            var queue = EditorGUILayout.IntField(T("renderQueue"), shownQueue);
+            next.RenderQueue = queue != shownQueue ? queue : settings.RenderQueue;
+            EditorGUI.showMixedValue = false;
+            if (!EditorGUI.EndChangeCheck()) return;
+            editor.RegisterPropertyChangeUndo("GPU Anim material settings");
+            foreach (var material in materials)
+            {
+                // Each material keeps its own precision: the bake decided it.
+                var own = next.Clone();
+                own.Precision = GPUAnimMaterials.ReadSettings(material).Precision;
+                GPUAnimMaterials.ApplySettings(material, own);
+            }
+        }
+
+        void DrawColor(MaterialEditor editor, MaterialProperty[] properties)
+        {
+            var mainTex = FindProperty("_MainTex", properties, true);
+            var color = FindProperty("_Color", properties, true);
+            editor.TexturePropertySingleLine(new GUIContent(T("colorTexture")), mainTex);
+            EditorGUI.showMixedValue = color.hasMixedValue;
+            EditorGUI.BeginChangeCheck();
+            var tint = EditorGUILayout.ColorField(T("color"), color.colorValue);
+            var opacity = EditorGUILayout.Slider(T("opacity"), color.colorValue.a, 0f, 1f);
+            if (EditorGUI.EndChangeCheck()) color.colorValue = new Color(tint.r, tint.g, tint.b, opacity);
+            EditorGUI.showMixedValue = false;
+            editor.TextureScaleOffsetProperty(mainTex);
+        }
+
+        void DrawAnimation(MaterialEditor editor, Material[] materials, MaterialProperty[] properties)
+        {
+            var animMap = FindProperty(ShaderPropertyNames.AnimMap, properties, true);
+            editor.TexturePropertySingleLine(new GUIContent(T("animMap")), animMap);
+            if (GPUAnimMaterials.ReadSettings(materials[0]).Precision == Precision.Rgb24x2)
+                editor.TexturePropertySingleLine(new GUIContent(T("animMapLow")), FindProperty(ShaderPropertyNames.AnimMapLow, properties, true));
+
+            var time = FindProperty(ShaderPropertyNames.AnimTime, properties, true);
+            EditorGUI.showMixedValue = time.hasMixedValue;
+            EditorGUI.BeginChangeCheck();
+            var speed = EditorGUILayout.FloatField(T("playSpeed"), time.vectorValue.z);
+            if (EditorGUI.EndChangeCheck())
+            {
+                var v = time.vectorValue;
+                time.vectorValue = new Vector4(v.x, v.y, speed, v.w);
+            }
+            EditorGUI.showMixedValue = false;
+            Toggle(FindProperty("_HardwareBlend", properties, true), T("hardwareBlend"));
+
+            // Read-only by default: the baker sets them, and a typo breaks the decode.
+            editSamplerParams = EditorGUILayout.Toggle(T("editSamplerParams"), editSamplerParams);
+            EditorGUI.BeginDisabledGroup(!editSamplerParams);
+            Vector(FindProperty(ShaderPropertyNames.SamplerParams, properties, true), T("samplerParams"));
+            Vector(FindProperty(ShaderPropertyNames.SamplerScale, properties, true), T("samplerScale"));
+            EditorGUI.EndDisabledGroup();
+        }
+
+        void DrawAfterimage(MaterialEditor editor, Material[] materials, MaterialProperty[] properties)
+        {
+            var display = GPUAnimMaterials.ReadSettings(materials[0]).DisplayMode;
+            if (!MaterialSetup.HasCopies(display)) return;
+            var copies = FindProperty(ShaderPropertyNames.CopyCount, properties, true);
+            EditorGUI.BeginDisabledGroup(true);
+            EditorGUILayout.FloatField(T("copyCount"), copies.floatValue);
+            EditorGUI.EndDisabledGroup();
+            if (copies.floatValue < 2f) EditorGUILayout.HelpBox(T("noCopies"), MessageType.Warning);
+            Float(FindProperty("_FadeStep", properties, true), T("fadeStep"));
+            Float(FindProperty("_AnimStep", properties, true), T("animStep"));
+            if (MaterialSetup.Drifts(display)) Vector(FindProperty("_OffsetStep", properties, true), T("offsetStep"));
+        }
+
+        void DrawButtons(Material[] materials)
+        {
+            EditorGUILayout.BeginHorizontal();
+            if (GUILayout.Button(T("showKeywords"))) showKeywords = !showKeywords;
+            if (GUILayout.Button(T("defaultInspector"))) defaultInspector = true;
+            EditorGUILayout.EndHorizontal();
+            if (!showKeywords) return;
+            foreach (var material in materials)
+            {
+                var keywords = material.shaderKeywords;
+                EditorGUILayout.LabelField(material.name + ": " + string.Join(" ", keywords));
+                if (!MaterialSetup.IsConsistent(keywords))
+                {
+                    GPUAnimMaterials.ApplySettings(material, GPUAnimMaterials.ReadSettings(material));
+                    EditorGUILayout.HelpBox(T("keywordsRepaired"), MessageType.Info);
+                }
+            }
+        }
+
+        static bool SameModes(MaterialSettings a, MaterialSettings b) =>
+            a.PlayMode == b.PlayMode && a.DisplayMode == b.DisplayMode && a.BlendMode == b.BlendMode &&
+            a.ChannelMask == b.ChannelMask && a.RenderQueue == b.RenderQueue;
+
+        static void Float(MaterialProperty property, string label)
+        {
+            EditorGUI.showMixedValue = property.hasMixedValue;
+            EditorGUI.BeginChangeCheck();
+            var value = EditorGUILayout.FloatField(label, property.floatValue);
+            if (EditorGUI.EndChangeCheck()) property.floatValue = value;
+            EditorGUI.showMixedValue = false;
+        }
+
+        static void Toggle(MaterialProperty property, string label)
+        {
+            EditorGUI.showMixedValue = property.hasMixedValue;
+            EditorGUI.BeginChangeCheck();
+            var value = EditorGUILayout.Toggle(label, property.floatValue > 0.5f);
+            if (EditorGUI.EndChangeCheck()) property.floatValue = value ? 1f : 0f;
+            EditorGUI.showMixedValue = false;
+        }
+
+        static void Vector(MaterialProperty property, string label)
+        {
+            EditorGUI.showMixedValue = property.hasMixedValue;
+            EditorGUI.BeginChangeCheck();
+            var value = EditorGUILayout.Vector4Field(label, property.vectorValue);
+            if (EditorGUI.EndChangeCheck()) property.vectorValue = value;
+            EditorGUI.showMixedValue = false;
+        }
+    }
+}
