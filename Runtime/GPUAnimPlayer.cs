@@ -84,6 +84,7 @@ namespace GPUAnimBaker
             }
             if (unscaledTime) machine.SetTimeScale(Now, Time.timeScale);
             command(machine);
+            GPUAnimPlayerRunner.Register(this);
             Flush();
         }
 
@@ -104,6 +105,14 @@ namespace GPUAnimBaker
             if (machine == null) return;
             if (machine.Update(now) == PlayerEvent.Stopped) OnFadedOut();
             else Flush();
+        }
+
+        /// <summary>Called by the runner when a scene load restarted the shader's clock.</summary>
+        internal void ShiftTime(double delta)
+        {
+            if (machine == null) return;
+            machine.ShiftTime(delta);
+            Flush();
         }
 
         /// <summary>Called by the runner when the time scale changed (unscaled-time players only).</summary>

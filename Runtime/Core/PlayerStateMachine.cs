@@ -224,6 +224,20 @@ namespace GPUAnimBaker
             return true;
         }
 
+        /// <summary>
+        /// Moves every time the shader reads by <paramref name="delta"/> seconds, when the clock it
+        /// counts from restarts (Unity's time since level load, after a scene load): the effect goes
+        /// on where it was. A finished fade-out stays finished.
+        /// </summary>
+        public void ShiftTime(double delta)
+        {
+            start += delta;
+            crossStart += delta;
+            fromStart += delta;
+            if (end >= 0.0) end = Math.Max(0.0, end + delta);
+            Version++;
+        }
+
         /// <summary>Advances the state at <paramref name="now"/>: fade-in to loop, fade-out to stopped. Writes nothing.</summary>
         public PlayerEvent Update(double now)
         {
