@@ -1,15 +1,22 @@
-"""Check a bundle: decode every clip and compare it with its reference frames."""
+"""Check a bundle: the spec rules, then every clip's decode against its reference frames."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import List, Tuple, Union
+from typing import Dict, List, Tuple, Union
 
 import numpy as np
 
-from .decode import decode_clip, noise_allowance, quantization_bound
+from .clipdata import BundleData, ClipData
+from .diagnose import Diagnosis, diagnose_clip
+from .findings import Finding
 from .manifest import Manifest, load_manifest
 from .maps import load_maps
 from .reference import load_reference
+from .rules import manifest_rules, map_rules, reference_rules
+
+# Frames of each clip kept for the report's silhouettes: the worst and these
+# evenly spaced ones.
+PREVIEW_FRAMES = 3
 
 
 @dataclass
@@ -38,6 +45,12 @@ class ClipReport:
     worst : (int, int, int)
         Frame, vertex and axis of the component furthest over (or least under)
         its bound.
+    frame_mean_steps : (frames,) float64
+        Mean error of each frame, in quantization steps.
+    frame_max_steps : (frames,) float64
+        Largest error of each frame, in quantization steps.
+    diagnoses : list of Diagnosis
+        Causes that fit, best first; empty for a clip that passes.
     """
 
     name: str
@@ -50,23 +63,71 @@ class ClipReport:
     passed: bool
     frame_max_error: np.ndarray
     worst: Tuple[int, int, int]
+    frame_mean_steps: np.ndarray = None
+    frame_max_steps: np.ndarray = None
+    diagnoses: List[Diagnosis] = field(default_factory=list)
+
+
+@dataclass
+class Preview:
+    """A few frames of one clip, decoded and reference, for the silhouettes.
+
+    ``frames`` : (k,) int; ``decoded``, ``reference`` : (k, vertexCount, 3).
+    """
+
+    clip: str
+    frames: np.ndarray
+    decoded: np.ndarray
+    reference: np.ndarray
+    steps: np.ndarray  # (k,) largest error of each frame, in steps
+    over: np.ndarray   # (k, vertexCount) bool: the vertex is over its bound
 
 
 @dataclass
 class BundleReport:
-    """The result of `check_bundle`: the manifest and one report per clip."""
+    """The result of `check_bundle`.
+
+    Attributes
+    ----------
+    path : Path
+        The bundle folder.
+    manifest : Manifest
+    clips : list of ClipReport
+        In clip-table order.
+    findings : list of Finding
+        Spec rules that failed, and notes.
+    texel_steps : list of (H, W) float32
+        Per map set, the largest error (in steps) of the vertex at each texel
+        over its axes; NaN where no vertex is.
+    previews : list of Preview
+        Per clip, a few frames for the report's silhouettes.
+    maps : list of tuple of ndarray
+        The loaded maps (see `gpuanim.maps.load_maps`), for the report.
+    """
 
     path: Path
     manifest: Manifest
     clips: List[ClipReport]
+    findings: List[Finding] = field(default_factory=list)
+    texel_steps: List[np.ndarray] = field(default_factory=list)
+    previews: List[Preview] = field(default_factory=list)
+    maps: list = field(default_factory=list, repr=False)
 
     @property
     def passed(self) -> bool:
-        return all(c.passed for c in self.clips)
+        return all(c.passed for c in self.clips) and not any(f.failed for f in self.findings)
+
+    def causes(self) -> Dict[str, List[Tuple[str, Diagnosis]]]:
+        """Cause -> [(clip name, its diagnosis)], in order of first appearance."""
+        found: Dict[str, List[Tuple[str, Diagnosis]]] = {}
+        for clip in self.clips:
+            for d in clip.diagnoses:
+                found.setdefault(d.cause, []).append((clip.name, d))
+        return found
 
 
 def check_bundle(path: Union[str, Path]) -> BundleReport:
-    """Decode every clip of a bundle and compare it with its reference frames.
+    """Check a bundle: spec rules, decode and compare every clip, diagnose failures.
 
     Parameters
     ----------
@@ -84,42 +145,57 @@ def check_bundle(path: Union[str, Path]) -> BundleReport:
     """
     manifest = load_manifest(path)
     maps = load_maps(manifest)
-    allowance = noise_allowance(manifest)
-    clips = [compare_clip(manifest, clip.name, decode_clip(manifest, maps, clip),
-                          load_reference(manifest, clip), allowance)
+    clips = [ClipData(manifest, maps, clip, load_reference(manifest, clip))
              for clip in manifest.clips]
-    return BundleReport(path=manifest.folder, manifest=manifest, clips=clips)
+    bundle = BundleData(manifest, maps, clips)
+    findings = manifest_rules(manifest) + map_rules(manifest, maps) + \
+        reference_rules(manifest, [c.reference for c in clips])
+    texel_steps = [np.full((m.height, m.width), np.nan, np.float32) for m in manifest.maps]
+    reports, previews = [], []
+    for data in clips:
+        report = compare(data)
+        if not report.passed:
+            report.diagnoses = diagnose_clip(bundle, data)
+        y, x = data.address
+        texel_steps[data.clip.map][y, x[None, :]] = data.steps.max(axis=2)
+        previews.append(_preview(data, report))
+        reports.append(report)
+        data.release()
+    return BundleReport(path=manifest.folder, manifest=manifest, clips=reports,
+                        findings=findings, texel_steps=texel_steps, previews=previews,
+                        maps=maps)
 
 
-def compare_clip(manifest: Manifest, name: str, decoded: np.ndarray,
-                 reference: np.ndarray, allowance: float) -> ClipReport:
-    """Compare decoded positions with the reference.
+def compare(data: ClipData) -> ClipReport:
+    """Compare one clip's decode with its reference.
 
     Parameters
     ----------
-    manifest : Manifest
-    name : str
-        The clip's name.
-    decoded, reference : (frames, vertexCount, 3) float
-    allowance : float
-        Float-noise allowance in model units.
+    data : ClipData
 
     Returns
     -------
     report : ClipReport
     """
-    error = np.abs(decoded - reference)
-    error[np.isnan(error)] = np.inf  # a NaN texel is as wrong as can be
-    bound = np.broadcast_to(quantization_bound(manifest, reference), error.shape)
-    step = 2.0 * bound
-    with np.errstate(divide="ignore", invalid="ignore"):
-        steps = np.where(step > 0, error / step, np.where(error <= allowance, 0.0, np.inf))
-    excess = error - bound
+    error, steps = data.error, data.steps
+    excess = error - data.compact_bound
     worst = np.unravel_index(int(np.argmax(excess)), error.shape)
+    frame_max_steps = steps.max(axis=(1, 2))
     return ClipReport(
-        name=name, frames=error.shape[0],
+        name=data.clip.name, frames=error.shape[0],
         max_error=error.max(axis=(0, 1)), mean_error=error.mean(axis=(0, 1)),
-        max_steps=float(steps.max()), bound=float(bound.max()), allowance=allowance,
-        passed=bool(np.all(error <= bound + allowance)),
-        frame_max_error=error.max(axis=(1, 2)),
-        worst=tuple(int(i) for i in worst))
+        max_steps=float(frame_max_steps.max()), bound=float(data.compact_bound.max()),
+        allowance=data.allowance, passed=bool(excess[worst] <= data.allowance),
+        frame_max_error=error.max(axis=(1, 2)), worst=tuple(int(i) for i in worst),
+        frame_mean_steps=steps.mean(axis=(1, 2)), frame_max_steps=frame_max_steps)
+
+
+def _preview(data: ClipData, report: ClipReport) -> Preview:
+    frames = report.frames
+    chosen = set(np.linspace(0, frames - 1, min(frames, PREVIEW_FRAMES)).astype(int).tolist())
+    chosen.add(int(np.argmax(report.frame_max_steps)))
+    chosen = np.array(sorted(chosen))
+    over = np.any(data.error[chosen] > data.bound[chosen] + data.allowance, axis=2)
+    return Preview(clip=report.name, frames=chosen, decoded=data.decoded[chosen].copy(),
+                   reference=data.reference[chosen].copy(),
+                   steps=report.frame_max_steps[chosen], over=over)

@@ -1,6 +1,6 @@
 """Decode a clip's positions from its maps, and the error bounds to judge them."""
 
-from typing import Sequence, Tuple
+from typing import List, Sequence, Tuple
 
 import numpy as np
 
@@ -50,18 +50,109 @@ def decode_clip(manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
     positions : (frames, vertexCount, 3) float64
         Model-space positions.
     """
-    y, x = texel_address(manifest, clip)
-    texels = [m[y, x[None, :], :3].astype(np.float64) for m in maps[clip.map]]
+    return to_positions(manifest, stored_units(manifest, clip_texels(manifest, maps, clip)))
+
+
+def clip_texels(manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
+                clip: Clip, frames: np.ndarray = None) -> List[np.ndarray]:
+    """The RGB texels of a clip's vertices, one array per map file.
+
+    The texels `texel_address` gives, read as whole rows: a frame's
+    ``rowsPerFrame`` rows, end to end, hold its vertices in order.
+
+    Parameters
+    ----------
+    frames : (k,) int, optional
+        Only these frames of the clip.
+
+    Returns
+    -------
+    texels : list of (frames, vertexCount, 3) float64
+        Stored bytes (0..255) for RGB24 files, values for RGBAHalf.
+    """
+    width = manifest.maps[clip.map].width
+    rows = clip.first_row + np.arange(clip.frames * clip.rows_per_frame)
+    texels = []
+    for m in maps[clip.map]:
+        block = m[clip.first_row:rows[-1] + 1, :, :3]
+        block = block.reshape(clip.frames, clip.rows_per_frame * width, 3)
+        block = block[:, :manifest.vertex_count] if frames is None else \
+            block[frames, :manifest.vertex_count]
+        texels.append(block.astype(np.float64))
+    return texels
+
+
+def stored_units(manifest: Manifest, texels: Sequence[np.ndarray]) -> np.ndarray:
+    """Combine the texels of a map set's files into stored values.
+
+    Parameters
+    ----------
+    texels : sequence of (..., 3) float
+        One array per file, as `clip_texels` returns (any shape).
+
+    Returns
+    -------
+    units : (..., 3) float64
+        The stored 0..1 value of each component for the byte precisions
+        (``b / 255``, or ``(256 hi + lo) / 65535`` in rgb24x2); the
+        position itself in ``half``.
+    """
     if manifest.precision == "half":
-        return texels[0]
-    offset = np.asarray(manifest.offset, dtype=np.float64)
-    scale = np.asarray(manifest.scale, dtype=np.float64)
+        return np.asarray(texels[0], dtype=np.float64)
     if manifest.precision == "rgb24x2":
         high, low = texels
-        unit = (256.0 * high + low) / PAIR_MAX
-    else:
-        unit = texels[0] / BYTE_MAX
-    return unit * scale + offset
+        return (256.0 * high + low) / PAIR_MAX
+    return np.asarray(texels[0], dtype=np.float64) / BYTE_MAX
+
+
+def to_positions(manifest: Manifest, units: np.ndarray,
+                 offset=None, scale=None) -> np.ndarray:
+    """Model-space positions of stored values: ``units * scale + offset``.
+
+    Parameters
+    ----------
+    units : (..., 3) float
+        As `stored_units` returns.
+    offset, scale : (3,) float, optional
+        Sampler params to use instead of the manifest's.
+
+    Returns
+    -------
+    positions : (..., 3) float64
+        ``units`` unchanged in ``half``.
+    """
+    if manifest.precision == "half":
+        return np.asarray(units, dtype=np.float64)
+    offset = np.asarray(manifest.offset if offset is None else offset, dtype=np.float64)
+    scale = np.asarray(manifest.scale if scale is None else scale, dtype=np.float64)
+    return units * scale + offset
+
+
+def to_units(manifest: Manifest, positions: np.ndarray) -> np.ndarray:
+    """The exact (unrounded) stored values of positions: the encoder before rounding.
+
+    Parameters
+    ----------
+    positions : (..., 3) float
+
+    Returns
+    -------
+    units : (..., 3) float64
+        ``(p - offset) / scale`` clamped to 0..1 (0 on an axis of scale 0)
+        for the byte precisions; ``positions`` in ``half``.
+    """
+    p = np.asarray(positions, dtype=np.float64)
+    if manifest.precision == "half":
+        return p
+    offset = np.asarray(manifest.offset, dtype=np.float64)
+    scale = np.asarray(manifest.scale, dtype=np.float64)
+    safe = np.where(scale > 0, scale, 1.0)
+    return np.where(scale > 0, np.clip((p - offset) / safe, 0.0, 1.0), 0.0)
+
+
+def levels(manifest: Manifest) -> int:
+    """The largest stored integer: 255, 65535 in rgb24x2 (0 in half: no integers)."""
+    return {"rgb24x2": PAIR_MAX, "half": 0}.get(manifest.precision, BYTE_MAX)
 
 
 def quantization_bound(manifest: Manifest, reference: np.ndarray) -> np.ndarray:

@@ -112,3 +112,24 @@ def _size_limit():
         yield
     finally:
         Image.MAX_IMAGE_PIXELS = saved
+
+
+def png_chunks(path: Path) -> List[str]:
+    """The chunk types of a PNG file, in file order, up to IEND (data skipped).
+
+    Returns an empty list for a file that is not a PNG; `load_map_set` is the
+    place that reports that.
+    """
+    types = []
+    with open(path, "rb") as f:
+        if f.read(8) != PNG_SIGNATURE:
+            return types
+        while True:
+            header = f.read(8)
+            if len(header) < 8:
+                return types
+            length, kind = struct.unpack(">I4s", header)
+            types.append(kind.decode("latin-1"))
+            if kind == b"IEND":
+                return types
+            f.seek(length + 4, 1)  # data and CRC

@@ -1,5 +1,6 @@
 """Load a clip's reference frames: one Wavefront OBJ per frame."""
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -58,11 +59,22 @@ def load_reference(manifest: Manifest, clip: Clip) -> np.ndarray:
 def load_obj_vertices(path: Path) -> np.ndarray:
     """The ``v`` lines of an OBJ file, in file order.
 
+    Plain files (``v x y z`` lines, optionally ``vn``, ``vt``, ``f``, ``s``,
+    comments and one ``o`` or ``g`` line: what the bakers write) take a fast
+    path that gives exactly what trimesh gives; anything else goes to trimesh.
+
     Returns
     -------
     vertices : (n, 3) float64
         Rounded to float32 values.
     """
+    vertices = _plain_obj_vertices(path)
+    if vertices is None:
+        vertices = _trimesh_vertices(path)
+    return vertices.astype(np.float32).astype(np.float64)
+
+
+def _trimesh_vertices(path: Path) -> np.ndarray:
     import trimesh
 
     try:
@@ -75,5 +87,62 @@ def load_obj_vertices(path: Path) -> np.ndarray:
             vertices = np.asarray(getattr(geometry, "vertices", np.empty((0, 3))))
     except Exception as e:  # trimesh raises many types for a bad file
         raise BundleError(path, f"cannot read this OBJ ({type(e).__name__}: {e})") from None
-    vertices = vertices.reshape(-1, 3)
-    return vertices.astype(np.float32).astype(np.float64)
+    return vertices.reshape(-1, 3)
+
+
+def _plain_obj_vertices(path: Path):
+    """(n, 3) float64 of a plain OBJ, parsed as trimesh parses it; None otherwise.
+
+    trimesh (``process=False, maintain_order=True``) reads every ``v`` line
+    with ``numpy.fromstring(..., sep=" ")`` and keeps file order; this does
+    the same for files with nothing it might treat differently: only ``v``,
+    ``vn``, ``vt``, ``f``, ``s``, comment and blank lines and at most one
+    ``o`` or ``g`` line; no tabs, line continuations or non-ASCII text; 3
+    numbers a ``v`` line. Faces are not read: the spec says the check ignores
+    them (trimesh refuses a file whose faces index past its vertices; this
+    reads it). tests/test_reference.py holds it to trimesh's result.
+    """
+    try:
+        text = Path(path).read_bytes()
+    except OSError:
+        return None
+    if b"\r" in text:
+        text = text.replace(b"\r\n", b"\n")
+    if any(c in text for c in (b"\\", b"\r", b"\t")):
+        return None
+    buf = np.frombuffer(text, np.uint8)
+    starts = np.concatenate([[0], np.flatnonzero(buf == _NEWLINE) + 1])  # line starts
+    padded = np.concatenate([buf, np.full(3, _NEWLINE, np.uint8)])
+    first, second, third = padded[starts], padded[starts + 1], padded[starts + 2]
+    blank_or_comment = (first == _NEWLINE) | (first == ord("#"))
+    statement = np.isin(first, _STATEMENTS) & (second == _SPACE)
+    normal_or_uv = (first == ord("v")) & np.isin(second, _VN_VT) & (third == _SPACE)
+    objects = np.isin(first, _OBJECTS) & (second == _SPACE)
+    vertex = (first == ord("v")) & (second == _SPACE)
+    if not np.all(blank_or_comment | statement | normal_or_uv) or objects.sum() > 1 \
+            or not vertex.any():
+        return None
+    # The runs of consecutive v lines, joined; a "v " after a newline starts a line.
+    edges = np.diff(np.concatenate([[0], vertex.astype(np.int8), [0]]))
+    ends = np.concatenate([starts, [len(text)]])
+    runs = zip(ends[np.flatnonzero(edges == 1)], ends[np.flatnonzero(edges == -1)])
+    block = b"\n" + b"\n".join(text[a:b] for a, b in runs)
+    first_line = block[1:block.find(b"\n", 1) if b"\n" in block[1:] else None]
+    # trimesh turns "+e" and "-e" into "e" before it parses.
+    if len(first_line.split()) != 4 or b"e" in block and (b"+e" in block or b"-e" in block):
+        return None
+    try:
+        with warnings.catch_warnings():
+            # fromstring warns, and stops, at text that is not a number.
+            warnings.simplefilter("error", DeprecationWarning)
+            values = np.fromstring(block.replace(b"\nv ", b"\n  ").decode("ascii"), sep=" ")
+    except (UnicodeDecodeError, ValueError, DeprecationWarning):
+        return None
+    rows = int(vertex.sum())
+    return values.reshape(-1, 3) if values.size == 3 * rows else None
+
+
+_NEWLINE, _SPACE = ord("\n"), ord(" ")
+_STATEMENTS = np.frombuffer(b"vfsog", np.uint8)
+_OBJECTS = np.frombuffer(b"og", np.uint8)
+_VN_VT = np.frombuffer(b"nt", np.uint8)

@@ -1,43 +1,98 @@
 """Present a BundleReport: a text table, or a JSON-ready dict."""
 
 import math
+import os
 from typing import Any, Dict, List
 
 from .check import BundleReport, ClipReport
+from .diagnose import CAUSES, Diagnosis
+from .findings import Finding
+from .rules import RULES
 
-COLUMNS = ("clip", "frames", "max error", "mean error", "max steps", "bound", "result")
+COLUMNS = ("clip", "frames", "max error", "mean error", "max steps", "bound", "result", "cause")
+UNEXPLAINED = "no known cause"
 
 
 def format_table(report: BundleReport) -> str:
-    """The report as a text table: a header line, one row per clip, a summary."""
+    """The report as text: a header line, one row per clip, a summary, then the
+    causes, failed spec rules and notes, one line each (indented)."""
     m = report.manifest
+    source = m.source.get("tool", "?")
     lines = [f"bundle {m.name} ({report.path}): precision {m.precision}, "
-             f"layout {m.layout}, {m.vertex_count} vertices, {len(m.clips)} clip(s)"]
+             f"layout {m.layout}, {m.vertex_count} vertices, {len(m.clips)} clip(s), "
+             f"made by {source} {m.source.get('toolVersion', '')}".rstrip()]
     rows = [COLUMNS] + [_row(c) for c in report.clips]
     widths = [max(len(r[i]) for r in rows) for i in range(len(COLUMNS))]
     for row in rows:
         cells = [row[0].ljust(widths[0])]
-        cells += [cell.rjust(w) for cell, w in zip(row[1:-1], widths[1:-1])]
-        lines.append("  ".join(cells + [row[-1]]))
+        cells += [cell.rjust(w) for cell, w in zip(row[1:-2], widths[1:-2])]
+        cells += [row[-2].ljust(widths[-2]), row[-1]]
+        lines.append("  ".join(cells).rstrip())
     passed = sum(c.passed for c in report.clips)
+    failed_rules = sorted({f.rule for f in report.findings if f.failed})
     allowance = report.clips[0].allowance if report.clips else 0.0
-    lines.append(f"{'PASS' if report.passed else 'FAIL'}: {passed} of {len(report.clips)} "
-                 f"clip(s) within bound + noise allowance {allowance:.3e}")
+    summary = (f"{'PASS' if report.passed else 'FAIL'}: {passed} of {len(report.clips)} "
+               f"clip(s) within bound + noise allowance {allowance:.3e}")
+    if failed_rules:
+        summary += f"; spec rule(s) broken: {', '.join(failed_rules)}"
+    lines.append(summary)
+    likely = False
+    for cause, found in report.causes().items():
+        clips = ", ".join(name for name, _ in found)
+        d = _worst(found)
+        # A second cause that fits as well (rows and frames alike) is "also fits".
+        verdict = "also fits" if d.explained and likely else None
+        likely = likely or d.explained
+        lines.append(f"  {d.sentence(verdict)} [clips: {clips}]")
+    unexplained = [c.name for c in report.clips if not c.passed and not c.diagnoses]
+    if unexplained:
+        lines.append(f"  {UNEXPLAINED} fits clip(s) {', '.join(unexplained)}: none of "
+                     f"{', '.join(CAUSES)} brings the error down; see the worst value "
+                     "(--json: worst) and the report pictures")
+    for f in report.findings:
+        lines.append(f"  {'spec' if f.failed else 'note'} [{f.rule}] "
+                     f"{_relative(f.path, report)}: {f.message}")
     return "\n".join(lines)
 
 
 def _row(clip: ClipReport) -> List[str]:
+    cause = ""
+    if not clip.passed:
+        cause = ", ".join(d.title + ("" if d.explained else "?") for d in clip.diagnoses) \
+            or UNEXPLAINED
     return [clip.name, str(clip.frames), f"{clip.max_error.max():.3e}",
             f"{clip.mean_error.mean():.3e}", f"{clip.max_steps:.3f}",
-            f"{clip.bound:.3e}", "PASS" if clip.passed else "FAIL"]
+            f"{clip.bound:.3e}", "PASS" if clip.passed else "FAIL", cause]
+
+
+def _worst(found) -> Diagnosis:
+    """The diagnosis of the clip with the largest error before the fix."""
+    return max((d for _, d in found), key=lambda d: d.steps_before)
+
+
+def _relative(path, report: BundleReport) -> str:
+    try:
+        return os.path.relpath(path, report.path)
+    except ValueError:  # another drive on Windows
+        return str(path)
 
 
 def report_dict(report: BundleReport) -> Dict[str, Any]:
     """The report as plain JSON types; non-finite numbers become null."""
     m = report.manifest
+    checks = {rule: "pass" for rule in RULES}
+    for f in report.findings:
+        if checks[f.rule] != "fail":
+            checks[f.rule] = f.severity
+    checks["decode"] = "pass" if all(c.passed for c in report.clips) else "fail"
     return {"path": str(report.path), "name": m.name, "precision": m.precision,
-            "layout": m.layout, "vertexCount": m.vertex_count, "passed": report.passed,
-            "clips": [_clip_dict(c) for c in report.clips]}
+            "layout": m.layout, "vertexCount": m.vertex_count, "source": m.source,
+            "status": "passed" if report.passed else "failed", "passed": report.passed,
+            "checks": checks,
+            "clips": [_clip_dict(c) for c in report.clips],
+            "diagnoses": [dict(_diagnosis_dict(_worst(found)), clips=[n for n, _ in found])
+                          for found in report.causes().values()],
+            "findings": [_finding_dict(f) for f in report.findings]}
 
 
 def _clip_dict(clip: ClipReport) -> Dict[str, Any]:
@@ -46,11 +101,39 @@ def _clip_dict(clip: ClipReport) -> Dict[str, Any]:
             "maxSteps": _number(clip.max_steps), "bound": _number(clip.bound),
             "allowance": _number(clip.allowance),
             "worst": dict(zip(("frame", "vertex", "axis"), clip.worst)),
-            "frameMaxError": _numbers(clip.frame_max_error)}
+            "frameMaxError": _numbers(clip.frame_max_error),
+            "frameMaxSteps": _numbers(clip.frame_max_steps),
+            "causes": [d.cause for d in clip.diagnoses],
+            "diagnoses": [_diagnosis_dict(d) for d in clip.diagnoses]}
+
+
+def _diagnosis_dict(d: Diagnosis) -> Dict[str, Any]:
+    return {"cause": d.cause, "title": d.title, "explained": d.explained, "text": d.text,
+            "advice": d.advice, "stepsBefore": _number(d.steps_before),
+            "stepsAfter": _number(d.steps_after),
+            "maxStepsBefore": _number(d.max_steps_before),
+            "maxStepsAfter": _number(d.max_steps_after),
+            "withinBefore": _number(d.within_before), "withinAfter": _number(d.within_after),
+            "evidence": _plain(d.evidence)}
+
+
+def _finding_dict(f: Finding) -> Dict[str, Any]:
+    return {"rule": f.rule, "severity": f.severity, "file": str(f.path),
+            "message": f.message}
+
+
+def _plain(value):
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, float):
+        return _number(value)
+    return value
 
 
 def _numbers(values) -> List[Any]:
-    return [_number(v) for v in values]
+    return [_number(v) for v in values] if values is not None else []
 
 
 def _number(value) -> Any:

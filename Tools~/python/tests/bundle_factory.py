@@ -8,7 +8,7 @@ import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Dict, Optional
+from typing import Callable, Dict, Optional, Tuple
 
 import numpy as np
 from PIL import Image
@@ -104,7 +104,9 @@ def save_png(path: Path, texels: np.ndarray) -> None:
 
 def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rgb24",
                 layout: str = "per-clip", max_width: int = 2048, name: str = "Test",
-                loop: bool = True, faces: Optional[np.ndarray] = None) -> FakeBundle:
+                loop: bool = True, faces: Optional[np.ndarray] = None,
+                bounds: Optional[Tuple[np.ndarray, np.ndarray]] = None,
+                reference: Optional[Dict[str, np.ndarray]] = None) -> FakeBundle:
     """Bake clips of positions into a bundle folder, per the spec.
 
     Parameters
@@ -113,11 +115,17 @@ def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rg
         Created; the bundle is written into it.
     clips : dict of str to (frames, vertices, 3) float
         Clip name to positions, in clip-table order.
+    bounds : ((3,), (3,)) float, optional
+        Bounds to bake with instead of the positions' own (too small ones clip).
+    reference : dict of str to (frames, vertices, 3) float, optional
+        Reference frames to write instead of ``clips`` (a bake of other data).
     """
     folder.mkdir(parents=True, exist_ok=True)
     clips = {k: np.asarray(v, np.float32) for k, v in clips.items()}
     stacked = np.concatenate([c.reshape(-1, 3) for c in clips.values()])
     lo, hi = stacked.min(axis=0), stacked.max(axis=0)
+    if bounds is not None:
+        lo, hi = (np.asarray(b, np.float32) for b in bounds)
     offset, scale = sampler_params(lo, hi, precision)
     vertex_count = next(iter(clips.values())).shape[1]
     width, rows = wrap(vertex_count, max_width)
@@ -159,7 +167,8 @@ def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rg
     for entry in table:
         ref = folder / entry["reference"]
         ref.mkdir(parents=True, exist_ok=True)
-        for f, frame in enumerate(clips[entry["name"]]):
+        written = clips if reference is None else reference
+        for f, frame in enumerate(np.asarray(written[entry["name"]], np.float32)):
             write_obj(ref / f"{f:04d}.obj", frame, faces)
     manifest = {
         "format": "gpuanim-bundle", "formatVersion": 1, "name": name,
@@ -170,7 +179,9 @@ def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rg
         "source": {"tool": "bundle_factory", "toolVersion": "0", "input": "test"},
         "settings": {"maxWidth": max_width}}
     (folder / "manifest.json").write_text(json.dumps(manifest, indent=1))
-    return FakeBundle(folder, clips, decoded)
+    positions = clips if reference is None else \
+        {k: np.asarray(v, np.float32) for k, v in reference.items()}
+    return FakeBundle(folder, positions, decoded)
 
 
 def _safe(name: str) -> str:

@@ -98,3 +98,22 @@ def test_unusable_bundle_raises(bundle):
     next(fake.path.glob("*.png")).unlink()
     with pytest.raises(BundleError, match="map file of .* is missing"):
         check_bundle(fake.path)
+
+
+def test_decorated_reference_checks_the_same(bundle, rng):
+    # Reference frames from another exporter (header, group, normals, UVs, faces, CRLF).
+    faces = rng.integers(0, 37, (20, 3))
+    fake = bundle("rgb24-axis", faces=faces)
+    plain = check_bundle(fake.path)
+    for clip, positions in fake.positions.items():
+        for f, frame in enumerate(positions):
+            lines = ["# exported by a DCC tool", "g Test"]
+            lines += ["v %.9g %.9g %.9g" % tuple(v) for v in frame]
+            lines += ["vn 0 1 0"] * 37 + ["vt 0 0"] * 37
+            lines += ["f %d/%d/%d %d/%d/%d %d/%d/%d" % tuple(np.repeat(t + 1, 3)) for t in faces]
+            (fake.path / "reference" / clip / f"{f:04d}.obj").write_bytes(
+                ("\r\n".join(lines) + "\r\n").encode())
+    decorated = check_bundle(fake.path)
+    for a, b in zip(plain.clips, decorated.clips):
+        np.testing.assert_array_equal(a.max_error, b.max_error)
+    assert decorated.passed

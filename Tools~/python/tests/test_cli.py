@@ -49,8 +49,12 @@ def _break(kind):
     return locals()[kind]
 
 
-UNUSABLE = ["truncated_png", "corrupt_png", "missing_map", "malformed_json", "wrong_format",
-            "wrong_vertex_count", "missing_reference"]
+# Each kind of unusable input, and words its one line must hold.
+UNUSABLE = {"truncated_png": "PNG is damaged or truncated", "corrupt_png": "damaged or truncated",
+            "missing_map": "map file of \"Test_Run_AnimMap_RGB24\" is missing",
+            "malformed_json": "not valid JSON", "wrong_format": "\"format\": \"gpuanim-bundle\"",
+            "wrong_vertex_count": "has 36 vertices, but manifest.json says vertexCount 37",
+            "missing_reference": "reference folder of clip \"Walk\" is missing"}
 
 
 def test_table(bundle, run_cli):
@@ -61,10 +65,11 @@ def test_table(bundle, run_cli):
     assert lines[0].startswith(f"bundle Test ({fake.path}): precision rgb24-axis, "
                                "layout atlas")
     assert lines[1].split() == ["clip", "frames", "max", "error", "mean", "error", "max",
-                                "steps", "bound", "result"]
+                                "steps", "bound", "result", "cause"]
     assert lines[2].split()[:2] == ["Walk", "5"] and lines[2].endswith("PASS")
     assert lines[3].split()[:2] == ["Run", "3"] and lines[3].endswith("PASS")
     assert lines[4].startswith("PASS: 2 of 2 clip(s)")
+    assert lines[-1] == "1 bundle: 1 passed, 0 failed, 0 unusable"
     assert result.stderr == ""
 
 
@@ -102,7 +107,9 @@ def test_unusable_input_exits_2_with_one_line(bundle, run_cli, kind):
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1, result.stderr
     assert result.stderr.startswith(f"gpuanim-check: error: {path}: ")
-    assert "Traceback" not in result.stderr and result.stdout == ""
+    assert UNUSABLE[kind] in result.stderr, result.stderr
+    assert "Traceback" not in result.stderr
+    assert result.stdout == "1 bundle: 0 passed, 0 failed, 1 unusable\n"
 
 
 def test_worst_status_wins(bundle, run_cli, tmp_path):
@@ -132,4 +139,81 @@ def test_installed_script(bundle, run_cli):
     result = run_cli(fake.path, command=[str(INSTALLED)])
     assert result.returncode == 2
     assert result.stderr == f"gpuanim-check: error: {fake.manifest_path}: no manifest.json " \
-                            "here; is this a bundle folder?\n"
+                            "here, nor in any folder below; pass a bundle folder or a folder " \
+                            "of bundles\n"
+
+
+def _folder_of_bundles(tmp_path, rng):
+    """root/ with good bundles at two depths, one with an sRGB map, and things to skip."""
+    from bundle_factory import make_bundle, random_clips
+    import breakers
+    root = tmp_path / "root"
+    make_bundle(root / "effects" / "a", random_clips(rng), "rgb24")
+    make_bundle(root / "effects" / "deeper" / "b", random_clips(rng), "half")
+    breakers.srgb_map(make_bundle(root / "c", random_clips(rng), "rgb24-axis"))
+    (root / "notes").mkdir()
+    (root / "notes" / "readme.txt").write_text("not a bundle")
+    make_bundle(root / ".cache" / "old", random_clips(rng), "rgb24")  # hidden: skipped
+    return root
+
+
+def test_folder_of_bundles_ends_with_a_summary(tmp_path, rng, capsys):
+    from gpuanim.__main__ import main
+    root = _folder_of_bundles(tmp_path, rng)
+    assert main([str(root)]) == 1
+    out = capsys.readouterr()
+    lines = out.out.splitlines()
+    assert lines[-1] == "3 bundles: 2 passed, 1 failed, 0 unusable"
+    headers = [line for line in lines if line.startswith("bundle ")]
+    assert [h.split("(")[1].split(")")[0] for h in headers] == \
+        [str(root / "c"), str(root / "effects" / "a"), str(root / "effects" / "deeper" / "b")]
+    assert "likely cause: map decoded as sRGB" in out.out and out.err == ""
+    assert main([str(root), "--quiet"]) == 1
+    quiet = capsys.readouterr().out.splitlines()
+    assert quiet[-3:] == [f"PASS Test ({root / 'effects' / 'a'})",
+                          f"PASS Test ({root / 'effects' / 'deeper' / 'b'})",
+                          "3 bundles: 2 passed, 1 failed, 0 unusable"]
+
+
+def test_unusable_bundle_in_a_folder(tmp_path, rng, capsys):
+    from gpuanim.__main__ import main
+    root = _folder_of_bundles(tmp_path, rng)
+    (root / "effects" / "a" / "manifest.json").write_text("{")
+    assert main([str(root), "--json"]) == 2
+    out = capsys.readouterr()
+    document = json.loads(out.out)
+    assert document["summary"] == {"passed": 1, "failed": 1, "unusable": 1}
+    assert out.err.count("\n") == 1 and \
+        out.err.startswith(f"gpuanim-check: error: {root / 'effects' / 'a' / 'manifest.json'}: ")
+    statuses = [b["status"] for b in document["bundles"]]
+    assert statuses == ["failed", "unusable", "passed"]
+    (cause,) = document["bundles"][0]["diagnoses"]
+    assert cause["cause"] == "srgb" and cause["clips"] == ["Walk", "Run"]
+
+
+def test_folder_without_bundles(tmp_path, capsys):
+    from gpuanim.__main__ import main
+    (tmp_path / "empty" / "sub").mkdir(parents=True)
+    assert main([str(tmp_path / "empty")]) == 2
+    out = capsys.readouterr()
+    assert out.err == f"gpuanim-check: error: {tmp_path / 'empty' / 'manifest.json'}: no " \
+                      "manifest.json here, nor in any folder below; pass a bundle folder or a " \
+                      "folder of bundles\n"
+    assert out.out == "1 bundle: 0 passed, 0 failed, 1 unusable\n"
+
+
+def test_report_folder(tmp_path, rng, run_cli):
+    root = _folder_of_bundles(tmp_path, rng)
+    result = run_cli(root, "--report", tmp_path / "report", "--json")
+    assert result.returncode == 1, result.stderr
+    document = json.loads(result.stdout)
+    pictures = [p for b in document["bundles"] for p in b["pictures"]]
+    assert len(pictures) == 3 * 5 and "c/silhouettes.png" in pictures  # 2 clips, 2 maps, 1 sheet
+    for p in pictures:
+        assert (tmp_path / "report" / p).stat().st_size > 2000, p
+    index = (tmp_path / "report" / "index.html").read_text()
+    assert "likely cause: map decoded as sRGB" in index and "c/heatmap_" in index
+    assert "3 bundles: 2 passed, 1 failed, 0 unusable" in index
+    result = run_cli(root / "c", "--report", "/proc/gpuanim-no-report-here")
+    assert result.returncode == 2 and result.stderr.count("\n") == 1
+    assert result.stderr.startswith("gpuanim-check: error: /proc/gpuanim-no-report-here: ")

@@ -6,16 +6,19 @@ path in ``GPUANIM_BAKE``) in every precision and layout, and checked. Skips
 when the command or the data is absent.
 """
 
+import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from gpuanim.check import check_bundle
-from gpuanim.reference import load_reference
+from gpuanim.reference import _plain_obj_vertices, _trimesh_vertices, load_reference
 from gpuanim.testdata import load_clips, write_frames, write_job
 
 REPO_ROOT = Path(__file__).resolve().parents[3]  # tests -> python -> Tools~ -> repo
@@ -99,6 +102,8 @@ def test_bake_and_check(baker, asset, precision, layout):
     for clip in report.clips:
         assert clip.passed, f"{asset}/{clip.name}: error beyond bound at {clip.worst}"
         assert clip.max_error.max() <= clip.bound + clip.allowance
+    # Every spec rule holds; the offline command's bundles get no notes either.
+    assert report.passed and report.findings == [], report.findings
     # Bounds over every frame of every clip, float32-exact.
     stacked = np.concatenate([c["positions"].reshape(-1, 3) for c in clips])
     assert m.bounds_min == tuple(stacked.min(axis=0).astype(float))
@@ -111,6 +116,10 @@ def test_bake_and_check(baker, asset, precision, layout):
         reference = load_reference(m, clip)
         scale = np.abs(expected["positions"]).max()
         assert np.abs(reference - expected["positions"]).max() <= REFERENCE_MATCH * scale
+        if (precision, layout) == ("rgb24", "atlas"):  # once per asset
+            for frame in (0, clip.frames - 1):
+                obj = copied / ("%04d.obj" % frame)
+                np.testing.assert_array_equal(_plain_obj_vertices(obj), _trimesh_vertices(obj))
 
 
 def test_wrapped_atlas_decodes_the_same(baker):
@@ -133,3 +142,86 @@ def test_cli_table_on_a_real_bundle(baker, run_cli):
     assert lines[0].startswith("bundle Fox (") and "precision rgb24, layout atlas" in lines[0]
     assert [line.split()[0] for line in lines[2:5]] == ["Run", "Survey", "Walk"]
     assert all(line.endswith("PASS") for line in lines[2:5])
+
+
+def _copy(bundle: Path, to: Path) -> Path:
+    shutil.copytree(bundle, to)
+    return to
+
+
+def _edit_png(path: Path, edit) -> None:
+    """Rewrite a map PNG through ``edit`` on its (H, W, 3) int64 texels, texel order."""
+    texels = np.asarray(Image.open(path)).astype(np.int64)[::-1]
+    Image.fromarray(np.clip(edit(texels), 0, 255).astype(np.uint8)[::-1], "RGB").save(path)
+
+
+def _unity_obj(path: Path, vertices: np.ndarray) -> None:
+    """A reference frame as the Unity export's ObjWriter writes it: v lines of the
+    shortest text that reads back as the same float."""
+    path.write_text("".join("v %s %s %s\n" % tuple(str(c) for c in v)
+                            for v in vertices.astype(np.float32)))
+
+
+def test_unity_export_checks_the_same(baker, tmp_path):
+    # The same bake, labelled and written as the Unity validation export writes it.
+    bundle = baker.bake("RiggedFigure", "rgb24", "atlas")
+    unity = _copy(bundle, tmp_path / "unity")
+    document = json.loads((unity / "manifest.json").read_text())
+    document["source"] = {"tool": "gpu-anim-baker-unity", "toolVersion": "0.1.0",
+                          "input": "Assets/RiggedFigure.glb"}
+    document["settings"]["sampleRate"] = 60
+    (unity / "manifest.json").write_text(json.dumps(document, indent=1))
+    clip = baker.asset("RiggedFigure").clips[0]
+    for f, frame in enumerate(clip["positions"]):
+        _unity_obj(unity / "reference" / "Anim_0" / ("%04d.obj" % f), frame)
+    offline, made_in_unity = check_bundle(bundle), check_bundle(unity)
+    assert made_in_unity.passed and offline.passed
+    for a, b in zip(offline.clips, made_in_unity.clips):
+        np.testing.assert_array_equal(a.max_error, b.max_error)
+        np.testing.assert_array_equal(a.frame_max_error, b.frame_max_error)
+    # Only the Unity baker is held to its power-of-two frame counts, and only as a note.
+    (note,) = made_in_unity.findings
+    assert (note.rule, note.severity) == ("frame-count", "note")
+    assert "Anim_0 (76, not 64)" in note.message  # ClosestPowerOfTwo(floor(60 x 1.25)) = 64
+
+
+BREAKS = {
+    "srgb": lambda t: np.round(255 * np.where(t / 255 <= 0.04045, t / 255 / 12.92,
+                                              ((t / 255 + 0.055) / 1.055) ** 2.4)),
+    "half-texel": lambda t: (t + np.concatenate([t[:, 1:], t[:, -1:]], axis=1) + 1) // 2,
+    "vertex-order": lambda t: t[:, np.random.default_rng(5).permutation(t.shape[1])],
+}
+
+
+@pytest.mark.parametrize("cause", list(BREAKS) + ["sampler-params", "half-frame"])
+def test_broken_real_bundle_gets_its_diagnosis(baker, tmp_path, cause):
+    if cause == "half-frame":
+        # Baked from frames half a frame late (each averaged with the next; the clip
+        # does not loop, so the end pose holds), checked against the true frames.
+        asset = baker.asset("RiggedFigure")
+        late = []
+        for c in asset.clips:
+            following = np.concatenate([c["positions"][1:], c["positions"][-1:]])
+            assert not c["loop"]
+            late.append(dict(c, positions=0.5 * (c["positions"] + following)))
+        root = tmp_path / "late"
+        entries = write_frames(TESTDATA / "RiggedFigure", root, late)
+        job = write_job(root, "RiggedFigure", entries, "rgb24-axis", "atlas")
+        broken = root / "bundle"
+        assert run_bake(job, broken).returncode == 0
+        shutil.rmtree(broken / "reference")
+        shutil.copytree(baker.bake("RiggedFigure", "rgb24-axis", "atlas") / "reference",
+                        broken / "reference")
+    else:
+        broken = _copy(baker.bake("RiggedFigure", "rgb24-axis", "atlas"), tmp_path / cause)
+        if cause == "sampler-params":
+            document = json.loads((broken / "manifest.json").read_text())
+            document["samplerParams"]["scale"][1] *= 1.02
+            (broken / "manifest.json").write_text(json.dumps(document))
+        else:
+            _edit_png(next(broken.glob("*.png")), BREAKS[cause])
+    report = check_bundle(broken)
+    (clip,) = report.clips
+    assert not clip.passed
+    assert [(d.cause, d.explained) for d in clip.diagnoses][:1] == [(cause, True)], \
+        [d.sentence() for d in clip.diagnoses]

@@ -85,3 +85,56 @@ def test_missing_folder(bundle):
     m = load_manifest(fake.path)
     with pytest.raises(BundleError, match="reference folder of clip \"Run\" is missing"):
         load_reference(m, m.clips[1])
+
+
+# Files the fast path reads: it must give exactly what trimesh gives.
+PLAIN = {
+    "points": "v 1 2 3\nv 4 5 6\nv 7 8 9\n",
+    "faces": "v 1 2 3\nv 4 5 6\nv 7 8 9\nv 1 1 1\nf 4 3 2\nf 1 2 3\n",
+    "normals and uvs": "# exported\no Mesh\nv 1 2 3\nvn 0 0 1\nvt 0 0\nv 4 5 6\nvn 0 1 0\n"
+                       "vt 1 0\nv 7 8 9\nvn 1 0 0\nvt 0 1\ns off\nf 1/1/1 2/2/2 3/3/3\n",
+    "crlf": "g Group\r\nv 1 2 3\r\nv 4 5 6\r\nv 7 8 9\r\nf 1 2 3\r\n",
+    "exponents and signs": "v 1e-3 -2.5E+2 +3\nv .5 5. -0\nv 3.4028235e38 -1e-45 0\n",
+    "no final newline": "v 1 2 3\nv 4 5 6",
+    "blank lines": "\n\nv 1 2 3\n\nv 4 5 6\n\n",
+}
+# Files it leaves to trimesh (it returns None): anything trimesh might read otherwise.
+ODD = {
+    "tabs": "v\t1\t2\t3\nv 4 5 6\n",
+    "two objects": "o A\nv 1 2 3\nf 1 1 1\no B\nv 4 5 6\nf 2 2 2\n",
+    "materials": "mtllib a.mtl\nv 1 2 3\nusemtl m\nf 1 1 1\n",
+    "colours": "v 1 2 3 0.5 0.5 0.5\nv 4 5 6 1 1 1\n",
+    "continuation": "v 1 2 \\\n3\nv 4 5 6\n",
+    "leading space": " v 1 2 3\nv 4 5 6\n",
+    "not a number": "v 1 2 x\nv 4 5 6\n",
+    "no vertices": "# nothing\n",
+}
+
+
+@pytest.mark.parametrize("text", PLAIN.values(), ids=PLAIN.keys())
+def test_fast_path_matches_trimesh(tmp_path, text):
+    from gpuanim.reference import _plain_obj_vertices, _trimesh_vertices
+    path = tmp_path / "f.obj"
+    path.write_bytes(text.encode())
+    fast = _plain_obj_vertices(path)
+    assert fast is not None
+    np.testing.assert_array_equal(fast, _trimesh_vertices(path))
+
+
+@pytest.mark.parametrize("text", ODD.values(), ids=ODD.keys())
+def test_fast_path_leaves_odd_files_to_trimesh(tmp_path, text):
+    from gpuanim.reference import _plain_obj_vertices
+    path = tmp_path / "f.obj"
+    path.write_bytes(text.encode())
+    assert _plain_obj_vertices(path) is None
+
+
+def test_fast_path_matches_trimesh_on_many_values(tmp_path, rng):
+    from gpuanim.reference import _plain_obj_vertices, _trimesh_vertices
+    values = np.concatenate([rng.normal(size=(300, 3)) * 10.0 ** rng.integers(-8, 9, (300, 1)),
+                             rng.uniform(-1e3, 1e3, (300, 3))])
+    for i, fmt in enumerate(["%.9g", "%.17g", "%.3f", "%.7e"]):
+        path = tmp_path / f"{i}.obj"
+        path.write_text("".join("v " + " ".join(fmt % x for x in row) + "\n" for row in values)
+                        + "f 1 2 3\n")
+        np.testing.assert_array_equal(_plain_obj_vertices(path), _trimesh_vertices(path))

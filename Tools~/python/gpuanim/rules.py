@@ -1,0 +1,222 @@
+"""Spec rules a decoder does not need but a correct bundle keeps.
+
+The manifest loader (`gpuanim.manifest`) and the map reader (`gpuanim.maps`)
+refuse what makes a bundle undecodable (exit 2). The rules here look at a
+bundle that decodes and report, as `Finding`s, what breaks the spec anyway
+(``fail``: the check fails) or is worth a note (``note``).
+"""
+
+import math
+import re
+from typing import Dict, List, Sequence, Tuple
+
+import numpy as np
+
+from .findings import FAIL, NOTE, Finding
+from .manifest import Manifest
+from .maps import png_chunks
+from .tolerances import BOUNDS_RELATIVE
+
+RULES: Dict[str, str] = {
+    "layout": "map width and rowsPerFrame follow the layout rule for settings.maxWidth",
+    "sampler-params": "samplerParams follow the precision's formula from the bounds",
+    "bounds": "bounds are those of the reference frames over every clip",
+    "colour-chunks": "PNG maps carry no gAMA, sRGB, cHRM or iCCP chunk",
+    "padding": "texels no vertex uses hold zeros",
+    "half-alpha": "RGBAHalf texels a vertex uses have alpha 1",
+    "file-names": "map and reference names follow the spec's naming (note only)",
+    "frame-count": "a Unity-made clip has the Unity baker's power-of-two frame count (note only)",
+}
+
+OFFLINE_TOOL = "gpuanim-bake"  # source.tool of the offline command; anything else: Unity-made
+COLOUR_CHUNKS = ("gAMA", "sRGB", "cHRM", "iCCP")
+MODE_TOKENS = {"rgb24": "RGB24", "rgb24-axis": "RGB24Axis", "rgb24x2": "RGB24x2",
+               "half": "RGBAHalf"}
+
+
+def manifest_rules(m: Manifest) -> List[Finding]:
+    """Rules on the manifest alone: layout, sampler params, names, frame counts."""
+    return _layout(m) + _sampler_params(m) + _file_names(m) + _frame_counts(m)
+
+
+def map_rules(m: Manifest, maps: Sequence[Tuple[np.ndarray, ...]]) -> List[Finding]:
+    """Rules on the loaded maps: colour chunks, padding texels, half alpha."""
+    found = []
+    for index, map_set in enumerate(m.maps):
+        for name in map_set.files:
+            if name.lower().endswith(".png"):
+                chunks = sorted(set(png_chunks(m.folder / name)) & set(COLOUR_CHUNKS))
+                if chunks:
+                    found.append(Finding("colour-chunks", FAIL, m.folder / name,
+                                         f"carries {', '.join(chunks)}: a viewer or importer may "
+                                         "colour-convert the map; write it without them"))
+        found += _padding(m, index, maps[index]) + _half_alpha(m, index, maps[index])
+    return found
+
+
+def reference_rules(m: Manifest, references: Sequence[np.ndarray]) -> List[Finding]:
+    """The bounds against the reference frames of every clip."""
+    low = np.min([r.min(axis=(0, 1)) for r in references], axis=0)
+    high = np.max([r.max(axis=(0, 1)) for r in references], axis=0)
+    tolerance = BOUNDS_RELATIVE * max(_magnitude(m), float(np.abs([low, high]).max()))
+    found = []
+    if np.any(low < np.array(m.bounds_min) - tolerance) or \
+            np.any(high > np.array(m.bounds_max) + tolerance):
+        found.append(Finding("bounds", FAIL, m.path,
+                             f"bounds {_box(m.bounds_min, m.bounds_max)} do not hold the reference "
+                             f"frames, which span {_box(low, high)}; values beyond are clipped: "
+                             "bake the bounds over every frame of every clip"))
+    elif np.any(low > np.array(m.bounds_min) + tolerance) or \
+            np.any(high < np.array(m.bounds_max) - tolerance):
+        found.append(Finding("bounds", FAIL, m.path,
+                             f"bounds {_box(m.bounds_min, m.bounds_max)} are wider than the "
+                             f"reference frames, which span {_box(low, high)}; precision is lost: "
+                             "bake the bounds of the frames"))
+    return found
+
+
+def spec_sampler_params(m: Manifest) -> Tuple[np.ndarray, np.ndarray]:
+    """(offset, scale), each (3,) float64 of float32 values: the spec's formula on the bounds."""
+    low, high = np.array(m.bounds_min), np.array(m.bounds_max)
+    size = high - low
+    if m.precision == "half":
+        return np.zeros(3), np.ones(3)
+    if m.precision == "rgb24":
+        s = size.max()
+        return _f32((low + high) * 0.5 - 0.5 * s), _f32(np.full(3, s))
+    return _f32(low), _f32(size)
+
+
+def _layout(m: Manifest) -> List[Finding]:
+    max_width = m.settings.get("maxWidth")
+    if not isinstance(max_width, int) or isinstance(max_width, bool) or max_width < 1:
+        return [Finding("layout", FAIL, m.path, f"settings.maxWidth is {max_width!r}; the baker "
+                        "writes the positive integer it laid the maps out for")]
+    rows = 1 if m.vertex_count <= max_width else math.ceil(m.vertex_count / max_width)
+    width = math.ceil(m.vertex_count / rows)
+    bad = [c for c in m.clips if c.rows_per_frame != rows or m.maps[c.map].width != width]
+    if not bad:
+        return []
+    c = bad[0]
+    return [Finding("layout", FAIL, m.path,
+                    f"clip \"{c.name}\" has rowsPerFrame {c.rows_per_frame} in a map "
+                    f"{m.maps[c.map].width} wide; {m.vertex_count} vertices with maxWidth "
+                    f"{max_width} take {rows} row(s) of {width} texels")]
+
+
+def _sampler_params(m: Manifest) -> List[Finding]:
+    offset, scale = spec_sampler_params(m)
+    tolerance = BOUNDS_RELATIVE * _magnitude(m)
+    if np.all(np.abs(np.array(m.offset) - offset) <= tolerance) and \
+            np.all(np.abs(np.array(m.scale) - scale) <= tolerance):
+        return []
+    return [Finding("sampler-params", FAIL, m.path,
+                    f"samplerParams offset {_vec(m.offset)} scale {_vec(m.scale)} do not follow "
+                    f"the bounds: {m.precision} gives offset {_vec(offset)} scale {_vec(scale)}")]
+
+
+def _file_names(m: Manifest) -> List[Finding]:
+    found = []
+    for clip in m.clips:
+        map_set = m.maps[clip.map]
+        part = "Atlas" if m.layout == "atlas" else sanitize(clip.name)
+        name = f"{sanitize(m.name)}_{part}_AnimMap_{MODE_TOKENS[m.precision]}"
+        files = ((name + "_Hi.png", name + "_Lo.png") if m.precision == "rgb24x2"
+                 else (name + (".npy" if m.precision == "half" else ".png"),))
+        if map_set.name != name or map_set.files != files:
+            found.append(Finding("file-names", NOTE, m.path,
+                                 f"map \"{map_set.name}\" ({', '.join(map_set.files)}): the spec "
+                                 f"names it \"{name}\" ({', '.join(files)})"))
+        if clip.reference.rstrip("/") != "reference/" + sanitize(clip.name):
+            found.append(Finding("file-names", NOTE, m.path,
+                                 f"clip \"{clip.name}\": reference folder \"{clip.reference}\"; "
+                                 f"the spec names it \"reference/{sanitize(clip.name)}\""))
+    return list(dict.fromkeys(found))
+
+
+def _frame_counts(m: Manifest) -> List[Finding]:
+    if m.source.get("tool") == OFFLINE_TOOL:
+        return []  # the offline command takes the frames it is given
+    rate = m.settings.get("sampleRate")
+    if isinstance(rate, (int, float)) and not isinstance(rate, bool) and rate > 0:
+        expected = {c.name: max(closest_power_of_two(int(math.floor(rate * c.length))),
+                                1 if c.loop else 2) for c in m.clips}
+        odd = [f"{c.name} ({c.frames}, not {expected[c.name]})" for c in m.clips
+               if c.frames != expected[c.name]]
+        rule = (f"the Unity baker gives ClosestPowerOfTwo(floor({rate:g} x length)) "
+                "frames, at least 1 (2 for a clip that does not loop)")
+    else:
+        odd = [f"{c.name} ({c.frames})" for c in m.clips if c.frames & (c.frames - 1)]
+        rule = "the Unity baker picks power-of-two frame counts"
+    if not odd:
+        return []
+    return [Finding("frame-count", NOTE, m.path,
+                    f"clip frame count(s) {', '.join(odd)}: {rule}; source.tool is "
+                    f"{m.source.get('tool')!r}, so was it baked another way?")]
+
+
+def _padding(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Finding]:
+    width = m.maps[index].width
+    found = []
+    for clip in (c for c in m.clips if c.map == index):
+        used = m.vertex_count - (clip.rows_per_frame - 1) * width
+        if used == width:
+            continue
+        # The last row of every frame: where its vertices end and padding starts.
+        rows = clip.first_row + (np.arange(clip.frames) + 1) * clip.rows_per_frame - 1
+        for name, texels in zip(m.maps[index].files, files):
+            pad = texels[rows, used:]
+            dirty = np.argwhere(np.any(pad != 0, axis=-1))
+            if len(dirty):
+                f, x = dirty[0]
+                found.append(Finding("padding", FAIL, m.folder / name,
+                                     f"{len(dirty)} padding texel(s) of clip \"{clip.name}\" are "
+                                     f"not zero (first: x {used + x}, y {rows[f]}); texels no "
+                                     "vertex uses hold zeros"))
+    return found
+
+
+def _half_alpha(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Finding]:
+    if m.precision != "half":
+        return []
+    from .decode import texel_address
+
+    bad = 0
+    for clip in (c for c in m.clips if c.map == index):
+        y, x = texel_address(m, clip)
+        bad += int(np.count_nonzero(files[0][y, x[None, :], 3] != 1))
+    if not bad:
+        return []
+    return [Finding("half-alpha", FAIL, m.folder / m.maps[index].files[0],
+                    f"{bad} texel(s) a vertex uses have alpha other than 1; RGBAHalf maps store "
+                    "the position with alpha 1")]
+
+
+def sanitize(name: str) -> str:
+    """A name as the baker writes it in file names (FileNames.Sanitize)."""
+    safe = re.sub(r"[^A-Za-z0-9_.-]", "_", name or "_")
+    return safe.replace(".", "_") if not safe.strip(".") else safe
+
+
+def closest_power_of_two(value: int) -> int:
+    """Unity's Mathf.ClosestPowerOfTwo: ties go to the larger power, 0 stays 0."""
+    if value <= 0:
+        return 0
+    lower = 1 << (value.bit_length() - 1)
+    return lower if value - lower < 2 * lower - value else 2 * lower
+
+
+def _magnitude(m: Manifest) -> float:
+    return float(np.abs(np.concatenate([m.bounds_min, m.bounds_max])).max())
+
+
+def _f32(values) -> np.ndarray:
+    return np.asarray(values, dtype=np.float64).astype(np.float32).astype(np.float64)
+
+
+def _vec(values) -> str:
+    return "[" + ", ".join(f"{float(v):.7g}" for v in values) + "]"
+
+
+def _box(low, high) -> str:
+    return f"{_vec(low)}..{_vec(high)}"
