@@ -1,3 +1,4 @@
+using GPUAnimBaker.Internal;
 using UnityEngine;
 
 namespace GPUAnimBaker
@@ -5,20 +6,12 @@ namespace GPUAnimBaker
     /// <summary>Writes bake results into materials, so artists never type sampler params.</summary>
     public static class GPUAnimMaterials
     {
-        static readonly int AnimMapId = Shader.PropertyToID(ShaderPropertyNames.AnimMap);
-        static readonly int AnimMapLowId = Shader.PropertyToID(ShaderPropertyNames.AnimMapLow);
-        static readonly int SamplerParamsId = Shader.PropertyToID(ShaderPropertyNames.SamplerParams);
-        static readonly int SamplerScaleId = Shader.PropertyToID(ShaderPropertyNames.SamplerScale);
-        static readonly int AnimClipId = Shader.PropertyToID(ShaderPropertyNames.AnimClip);
-        static readonly int AnimLengthId = Shader.PropertyToID(ShaderPropertyNames.AnimLength);
-        static readonly int CopyCountId = Shader.PropertyToID(ShaderPropertyNames.CopyCount);
-
         /// <summary>Sets <c>_SamplerParams</c> and <c>_SamplerScale</c> for the precision mode of a bake.</summary>
         public static void SetSamplerParams(Material material, Precision precision, SamplerParams samplerParams)
         {
             samplerParams.ToShaderParams(precision, out var x, out var y, out var z, out var w);
-            material.SetVector(SamplerParamsId, new Vector4(x, y, z, w));
-            material.SetVector(SamplerScaleId,
+            material.SetVector(GPUAnimPropertyIds.SamplerParams, new Vector4(x, y, z, w));
+            material.SetVector(GPUAnimPropertyIds.SamplerScale,
                 new Vector4(samplerParams.ScaleX, samplerParams.ScaleY, samplerParams.ScaleZ, 0f));
         }
 
@@ -58,12 +51,12 @@ namespace GPUAnimBaker
         {
             var row = data.Clips[clip];
             var maps = data.Maps[row.Map];
-            material.SetTexture(AnimMapId, maps.Map);
-            material.SetTexture(AnimMapLowId, maps.Low);
+            material.SetTexture(GPUAnimPropertyIds.AnimMap, maps.Map);
+            material.SetTexture(GPUAnimPropertyIds.AnimMapLow, maps.Low);
             SetSamplerParams(material, data.Precision, data.SamplerParams);
-            material.SetVector(AnimClipId, row.ShaderVector);
-            material.SetFloat(AnimLengthId, row.Length);
-            material.SetFloat(CopyCountId, data.Copies);
+            material.SetVector(GPUAnimPropertyIds.AnimClip, row.ShaderVector);
+            material.SetFloat(GPUAnimPropertyIds.AnimLength, row.Length);
+            material.SetFloat(GPUAnimPropertyIds.CopyCount, data.Copies);
             // Keep what an artist chose on a re-baked material; a new one gets a consistent set.
             var settings = MaterialSetup.IsConsistent(material.shaderKeywords) ? ReadSettings(material) : new MaterialSettings();
             if (!MaterialSetup.IsConsistent(material.shaderKeywords) && data.Copies > 1) settings.DisplayMode = AnimDisplayMode.Trail;

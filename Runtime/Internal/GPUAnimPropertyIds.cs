@@ -2,17 +2,20 @@ using UnityEngine;
 
 namespace GPUAnimBaker.Internal
 {
-    /// <summary>Property ids of the per-instance playback properties, and their writes into a block.</summary>
+    /// <summary>Property ids of the package's shader properties, and the per-instance writes into a block.</summary>
     internal static class GPUAnimPropertyIds
     {
-        static readonly int AnimClip = Shader.PropertyToID(ShaderPropertyNames.AnimClip);
-        static readonly int AnimLength = Shader.PropertyToID(ShaderPropertyNames.AnimLength);
-        static readonly int AnimTime = Shader.PropertyToID(ShaderPropertyNames.AnimTime);
-        static readonly int AnimFade = Shader.PropertyToID(ShaderPropertyNames.AnimFade);
-        static readonly int AnimClipFrom = Shader.PropertyToID(ShaderPropertyNames.AnimClipFrom);
-        static readonly int AnimTimeFrom = Shader.PropertyToID(ShaderPropertyNames.AnimTimeFrom);
-        static readonly int AnimMap = Shader.PropertyToID(ShaderPropertyNames.AnimMap);
-        static readonly int AnimMapLow = Shader.PropertyToID(ShaderPropertyNames.AnimMapLow);
+        public static readonly int AnimMap = Shader.PropertyToID(ShaderPropertyNames.AnimMap);
+        public static readonly int AnimMapLow = Shader.PropertyToID(ShaderPropertyNames.AnimMapLow);
+        public static readonly int SamplerParams = Shader.PropertyToID(ShaderPropertyNames.SamplerParams);
+        public static readonly int SamplerScale = Shader.PropertyToID(ShaderPropertyNames.SamplerScale);
+        public static readonly int CopyCount = Shader.PropertyToID(ShaderPropertyNames.CopyCount);
+        public static readonly int AnimClip = Shader.PropertyToID(ShaderPropertyNames.AnimClip);
+        public static readonly int AnimLength = Shader.PropertyToID(ShaderPropertyNames.AnimLength);
+        public static readonly int AnimTime = Shader.PropertyToID(ShaderPropertyNames.AnimTime);
+        public static readonly int AnimFade = Shader.PropertyToID(ShaderPropertyNames.AnimFade);
+        public static readonly int AnimClipFrom = Shader.PropertyToID(ShaderPropertyNames.AnimClipFrom);
+        public static readonly int AnimTimeFrom = Shader.PropertyToID(ShaderPropertyNames.AnimTimeFrom);
 
         public static void Write(MaterialPropertyBlock block, PlaybackProperties p)
         {
