@@ -13,7 +13,7 @@ namespace GPUAnimBaker.Editor
 
         void OnEnable()
         {
-            if (shader == null) shader = ShaderDefaults.Unlit;
+            shader = ShaderDefaults.Choose(shader);
         }
 
         void OnGUI()

@@ -17,7 +17,7 @@ namespace GPUAnimBaker.Editor
             try
             {
                 var options = CommandLineOptions.Parse(Environment.GetCommandLineArgs());
-                var shader = Shader.Find(options.ShaderName);
+                var shader = ShaderDefaults.Choose(options.ShaderName);
                 if (shader == null)
                     throw new BakeException(options.ShaderName, $"no shader of this name; pass -gpuanim-shader {ShaderNames.Unlit} or {ShaderNames.UrpUnlit}");
                 var failures = BatchBaker.BakeAll(options.Models, options.Maps, options.Mesh, options.SampleRate, shader,

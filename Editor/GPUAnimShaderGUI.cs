@@ -45,35 +45,57 @@ namespace GPUAnimBaker.Editor
             DrawColor(materialEditor, properties);
             DrawAnimation(materialEditor, materials, properties);
             DrawAfterimage(materialEditor, materials, properties);
-            DrawButtons(materials);
+            DrawButtons(materialEditor, materials);
         }
 
         void DrawModes(MaterialEditor editor, Material[] materials)
         {
-            var settings = GPUAnimMaterials.ReadSettings(materials[0]);
-            var mixed = materials.Any(m => !SameModes(GPUAnimMaterials.ReadSettings(m), settings));
+            var all = materials.Select(GPUAnimMaterials.ReadSettings).ToArray();
+            var first = all[0];
+            // Each control shows a mixed value and changes only its own setting on every material.
+            var play = Popup(T("playMode"), (int)first.PlayMode, all.Any(a => a.PlayMode != first.PlayMode),
+                GuiText.Options<AnimPlayMode>("playMode", language));
+            if (play >= 0) Change(editor, materials, s => s.PlayMode = (AnimPlayMode)play);
+            var display = Popup(T("displayMode"), (int)first.DisplayMode, all.Any(a => a.DisplayMode != first.DisplayMode),
+                GuiText.Options<AnimDisplayMode>("displayMode", language));
+            if (display >= 0) Change(editor, materials, s => s.DisplayMode = (AnimDisplayMode)display);
+            var blend = Popup(T("blendMode"), (int)first.BlendMode, all.Any(a => a.BlendMode != first.BlendMode),
+                GuiText.Options<AnimBlendMode>("blendMode", language));
+            if (blend >= 0) Change(editor, materials, s => s.BlendMode = (AnimBlendMode)blend);
+            var masks = (ChannelMask[])Enum.GetValues(typeof(ChannelMask));
+            var mask = Popup(T("channelMask"), Math.Max(0, Array.IndexOf(masks, first.ChannelMask)), all.Any(a => a.ChannelMask != first.ChannelMask),
+                GuiText.Options<ChannelMask>("channelMask", language));
+            if (mask >= 0) Change(editor, materials, s => s.ChannelMask = masks[mask]);
+
+            // The blend mode's queue stays automatic until a queue is typed in.
+            var shownQueue = MaterialSetup.Apply(first).RenderQueue;
+            EditorGUI.showMixedValue = all.Any(a => MaterialSetup.Apply(a).RenderQueue != shownQueue);
+            EditorGUI.BeginChangeCheck();
+            var queue = EditorGUILayout.IntField(T("renderQueue"), shownQueue);
+            EditorGUI.showMixedValue = false;
+            if (EditorGUI.EndChangeCheck()) Change(editor, materials, s => s.RenderQueue = queue);
+            editor.EnableInstancingField();
+        }
+
+        /// <summary>A popup; returns the picked index when it changed, else -1.</summary>
+        static int Popup(string label, int index, bool mixed, string[] options)
+        {
             EditorGUI.showMixedValue = mixed;
             EditorGUI.BeginChangeCheck();
-            var next = settings.Clone();
-            next.PlayMode = (AnimPlayMode)EditorGUILayout.Popup(T("playMode"), (int)settings.PlayMode, GuiText.Options<AnimPlayMode>("playMode", language));
-            next.DisplayMode = (AnimDisplayMode)EditorGUILayout.Popup(T("displayMode"), (int)settings.DisplayMode, GuiText.Options<AnimDisplayMode>("displayMode", language));
-            next.BlendMode = (AnimBlendMode)EditorGUILayout.Popup(T("blendMode"), (int)settings.BlendMode, GuiText.Options<AnimBlendMode>("blendMode", language));
-            var masks = (ChannelMask[])Enum.GetValues(typeof(ChannelMask));
-            var mask = EditorGUILayout.Popup(T("channelMask"), Math.Max(0, Array.IndexOf(masks, settings.ChannelMask)), GuiText.Options<ChannelMask>("channelMask", language));
-            next.ChannelMask = masks[mask];
-            // The blend mode's queue stays automatic until a queue is typed in.
-            var shownQueue = MaterialSetup.Apply(settings).RenderQueue;
-            var queue = EditorGUILayout.IntField(T("renderQueue"), shownQueue);
-            next.RenderQueue = queue != shownQueue ? queue : settings.RenderQueue;
+            var picked = EditorGUILayout.Popup(label, index, options);
             EditorGUI.showMixedValue = false;
-            if (!EditorGUI.EndChangeCheck()) return;
+            return EditorGUI.EndChangeCheck() ? picked : -1;
+        }
+
+        /// <summary>Changes one setting on every material, keeping the rest of each (its precision above all: the bake decided it).</summary>
+        static void Change(MaterialEditor editor, Material[] materials, Action<MaterialSettings> change)
+        {
             editor.RegisterPropertyChangeUndo("GPU Anim material settings");
             foreach (var material in materials)
             {
-                // Each material keeps its own precision: the bake decided it.
-                var own = next.Clone();
-                own.Precision = GPUAnimMaterials.ReadSettings(material).Precision;
-                GPUAnimMaterials.ApplySettings(material, own);
+                var settings = GPUAnimMaterials.ReadSettings(material);
+                change(settings);
+                GPUAnimMaterials.ApplySettings(material, settings);
             }
         }
 
@@ -132,28 +154,22 @@ namespace GPUAnimBaker.Editor
             if (MaterialSetup.Drifts(display)) Vector(FindProperty("_OffsetStep", properties, true), T("offsetStep"));
         }
 
-        void DrawButtons(Material[] materials)
+        void DrawButtons(MaterialEditor editor, Material[] materials)
         {
             EditorGUILayout.BeginHorizontal();
             if (GUILayout.Button(T("showKeywords"))) showKeywords = !showKeywords;
             if (GUILayout.Button(T("defaultInspector"))) defaultInspector = true;
             EditorGUILayout.EndHorizontal();
             if (!showKeywords) return;
+            var inconsistent = false;
             foreach (var material in materials)
             {
-                var keywords = material.shaderKeywords;
-                EditorGUILayout.LabelField(material.name + ": " + string.Join(" ", keywords));
-                if (!MaterialSetup.IsConsistent(keywords))
-                {
-                    GPUAnimMaterials.ApplySettings(material, GPUAnimMaterials.ReadSettings(material));
-                    EditorGUILayout.HelpBox(T("keywordsRepaired"), MessageType.Info);
-                }
+                EditorGUILayout.LabelField(material.name + ": " + string.Join(" ", material.shaderKeywords));
+                inconsistent |= !MaterialSetup.IsConsistent(material.shaderKeywords);
             }
+            if (inconsistent && GUILayout.Button(T("repairKeywords")))
+                Change(editor, materials, s => { });
         }
-
-        static bool SameModes(MaterialSettings a, MaterialSettings b) =>
-            a.PlayMode == b.PlayMode && a.DisplayMode == b.DisplayMode && a.BlendMode == b.BlendMode &&
-            a.ChannelMask == b.ChannelMask && a.RenderQueue == b.RenderQueue;
 
         static void Float(MaterialProperty property, string label)
         {

@@ -13,7 +13,8 @@ namespace GPUAnimBaker.Editor
         /// <summary>A new material with <paramref name="shader"/> that keeps the source's colour texture and colour.</summary>
         public static Material Create(Shader shader, Material source, string name)
         {
-            var material = new Material(shader) { name = name };
+            // Instancing on: every player has a property block, which keeps it out of the SRP Batcher.
+            var material = new Material(shader) { name = name, enableInstancing = true };
             if (source == null) return material;
             foreach (var property in ColorTextures)
             {

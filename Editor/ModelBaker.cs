@@ -25,7 +25,7 @@ namespace GPUAnimBaker.Editor
             var plan = request.Plan();
             var ownership = CheckOutputs(facts, plan);
             if (job.Shader == null)
-                throw new BakeException(facts.AssetPath, $"no shader to make the materials with; pick '{ShaderDefaults.UnlitName}' in the bake window");
+                throw new BakeException(facts.AssetPath, $"no shader to make the materials with; pick '{ShaderNames.Unlit}' (Built-in RP) or '{ShaderNames.UrpUnlit}' (URP) in the bake window");
             var folder = OutputNames.Folder(facts.AssetPath);
             var updates = new List<string>();
             foreach (var pair in ownership.Actions)

@@ -1,16 +1,21 @@
 using UnityEngine;
+using UnityEngine.Rendering;
 
 namespace GPUAnimBaker.Editor
 {
     /// <summary>
-    /// The shader baked materials get unless the artist picks another. The bake window also holds it
-    /// as a default reference in BakeWindow.cs.meta; batch mode looks it up by name.
+    /// The shader baked materials get unless the artist picks another: the project's pipeline decides
+    /// (URP's shader when a scriptable render pipeline is active). The bake window also holds the
+    /// Built-in one as a default reference in BakeWindow.cs.meta; batch mode looks it up by name.
     /// </summary>
     static class ShaderDefaults
     {
-        public const string UnlitName = ShaderNames.Unlit;
+        static bool Scriptable => GraphicsSettings.renderPipelineAsset != null;
 
-        /// <summary>The default shader, looked up by name (null when it is missing).</summary>
-        public static Shader Unlit => Shader.Find(UnlitName);
+        /// <summary>The shader named <paramref name="chosen"/>, or the project's default for an empty or other-pipeline default name.</summary>
+        public static Shader Choose(string chosen) => Shader.Find(ShaderNames.Choose(chosen, Scriptable));
+
+        /// <summary><paramref name="chosen"/>, or the project's default shader when it is null or the other pipeline's default.</summary>
+        public static Shader Choose(Shader chosen) => chosen != null && ShaderNames.Choose(chosen.name, Scriptable) == chosen.name ? chosen : Choose(chosen != null ? chosen.name : "");
     }
 }

@@ -13,7 +13,6 @@ namespace GPUAnimBaker.Editor
     {
         static Animation sourceAnimation;
         static AnimationState state;
-        static double startTime;
 
         /// <summary>Returns false when the artist cancelled saving the open scene.</summary>
         public static bool Open(GameObject source, GameObject baked, GPUAnimData data)
@@ -34,7 +33,6 @@ namespace GPUAnimBaker.Editor
             state.enabled = true;
             state.weight = 1f;
             state.wrapMode = data.Clips[0].Loop ? WrapMode.Loop : WrapMode.ClampForever;
-            startTime = EditorApplication.timeSinceStartup;
             EditorApplication.update += Tick;
             return true;
         }
@@ -47,7 +45,8 @@ namespace GPUAnimBaker.Editor
                 Stop();
                 return;
             }
-            state.time = (float)(EditorApplication.timeSinceStartup - startTime);
+            // The same clock the baked side plays by (its material starts at time 0), so both stay in phase.
+            state.time = (float)GPUAnimClock.Now;
             sourceAnimation.Sample();
             SceneView.RepaintAll();
         }

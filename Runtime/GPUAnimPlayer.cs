@@ -15,6 +15,7 @@ namespace GPUAnimBaker
     public sealed partial class GPUAnimPlayer : MonoBehaviour
     {
         PlayerStateMachine machine;
+        PlayerOptions options;
         Renderer[] renderers;
         MaterialPropertyBlock block;
         int written = -1;
@@ -30,8 +31,8 @@ namespace GPUAnimBaker
         /// <summary>Seconds into the current clip's play time (before looping), as the shader sees it.</summary>
         public float PlayTime => machine == null ? 0f : (float)machine.PlayTimeAt(Now);
 
-        /// <summary>Shader time: Unity's <c>_Time.y</c> is the scaled time since the level loaded.</summary>
-        static double Now => Time.timeSinceLevelLoad;
+        /// <summary>The shaders' clock, <c>_GPUAnimTime</c>.</summary>
+        static double Now => GPUAnimClock.Now;
 
         /// <summary>Plays <paramref name="clipName"/> (null: the clip set in the inspector), fading in.</summary>
         public void Play(string clipName = null)
@@ -71,7 +72,33 @@ namespace GPUAnimBaker
         void OnDisable()
         {
             GPUAnimPlayerRunner.Forget(this);
-            if (machine != null && machine.State != PlayerState.Stopped) machine.Stop(Now);
+            if (machine == null || machine.State == PlayerState.Stopped) return;
+            // Hide the effect: a disabled player must not leave a loop running in the shader.
+            machine.Stop(Now);
+            Write(machine.Properties, machine.Clip.Map);
+            written = machine.Version;
+        }
+
+        void OnValidate()
+        {
+            SyncOptions();
+        }
+
+        /// <summary>Inspector and property changes reach the next transition.</summary>
+        void SyncOptions()
+        {
+            if (options == null) return;
+            options.FadeIn = fadeIn;
+            options.FadeOut = fadeOut;
+            options.UnscaledTime = unscaledTime;
+        }
+
+        /// <summary>Forgets what was written, after the data or the renderers changed.</summary>
+        void ResetWrites()
+        {
+            renderers = null;
+            written = -1;
+            writtenMap = -1;
         }
 
         /// <summary>Runs a command on the state machine, then writes and schedules what changed.</summary>
@@ -80,11 +107,12 @@ namespace GPUAnimBaker
             if (machine == null)
             {
                 if (data == null) throw new InvalidOperationException($"{name}: GPUAnimPlayer has no GPUAnimData; assign the baked data asset.");
-                machine = new PlayerStateMachine(new PlayerOptions { Speed = speed, FadeIn = fadeIn, FadeOut = fadeOut, UnscaledTime = unscaledTime });
+                options = new PlayerOptions { Speed = speed };
+                SyncOptions();
+                machine = new PlayerStateMachine(options);
             }
             if (unscaledTime) machine.SetTimeScale(Now, Time.timeScale);
             command(machine);
-            GPUAnimPlayerRunner.Register(this);
             Flush();
         }
 
@@ -107,14 +135,6 @@ namespace GPUAnimBaker
             else Flush();
         }
 
-        /// <summary>Called by the runner when a scene load restarted the shader's clock.</summary>
-        internal void ShiftTime(double delta)
-        {
-            if (machine == null) return;
-            machine.ShiftTime(delta);
-            Flush();
-        }
-
         /// <summary>Called by the runner when the time scale changed (unscaled-time players only).</summary>
         internal void TimeScaleChanged(float scale)
         {
@@ -126,6 +146,8 @@ namespace GPUAnimBaker
             GPUAnimPlayerRunner.Forget(this);
             Stopped?.Invoke(this);
             stopped.Invoke();
+            // A handler may have played the next effect on this player: then it stays.
+            if (machine.State != PlayerState.Stopped) return;
             switch (stopAction)
             {
                 case StopAction.Deactivate:
@@ -139,7 +161,7 @@ namespace GPUAnimBaker
 
         void Write(PlaybackProperties p, int map)
         {
-            if (renderers == null) renderers = GetComponentsInChildren<Renderer>(true);
+            if (renderers == null) renderers = AnimatedRenderers();
             if (block == null) block = new MaterialPropertyBlock();
             foreach (var renderer in renderers)
             {
@@ -150,6 +172,19 @@ namespace GPUAnimBaker
                 renderer.SetPropertyBlock(block);
             }
             writtenMap = map;
+        }
+
+        /// <summary>The renderers under this player drawn with the package's shaders; others keep batching untouched.</summary>
+        Renderer[] AnimatedRenderers()
+        {
+            var all = GetComponentsInChildren<Renderer>(true);
+            var animated = new System.Collections.Generic.List<Renderer>(all.Length);
+            foreach (var renderer in all)
+            {
+                var material = renderer.sharedMaterial;
+                if (material != null && material.HasProperty(GPUAnimPropertyIds.AnimTime)) animated.Add(renderer);
+            }
+            return animated.ToArray();
         }
 
         int ClipIndex(string clipName)

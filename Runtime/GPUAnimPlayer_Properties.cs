@@ -42,7 +42,11 @@ namespace GPUAnimBaker
         public GPUAnimData Data
         {
             get => data;
-            set => data = value;
+            set
+            {
+                data = value;
+                ResetWrites();
+            }
         }
 
         /// <summary>Clip played on enable.</summary>
@@ -63,12 +67,16 @@ namespace GPUAnimBaker
             }
         }
 
-        public float FadeIn { get => fadeIn; set => fadeIn = Mathf.Max(0f, value); }
-        public float FadeOut { get => fadeOut; set => fadeOut = Mathf.Max(0f, value); }
+        /// <summary>Fade-in, seconds; applies from the next Play.</summary>
+        public float FadeIn { get => fadeIn; set { fadeIn = Mathf.Max(0f, value); SyncOptions(); } }
+
+        /// <summary>Fade-out, seconds; applies from the next End.</summary>
+        public float FadeOut { get => fadeOut; set { fadeOut = Mathf.Max(0f, value); SyncOptions(); } }
         public float CrossFadeDuration { get => crossFade; set => crossFade = Mathf.Max(0f, value); }
         public float RandomStartOffset { get => randomStartOffset; set => randomStartOffset = Mathf.Max(0f, value); }
         public bool PlayOnEnable { get => playOnEnable; set => playOnEnable = value; }
-        public bool UnscaledTime { get => unscaledTime; set => unscaledTime = value; }
+        /// <summary>Real-time playback; applies from the next Play.</summary>
+        public bool UnscaledTime { get => unscaledTime; set { unscaledTime = value; SyncOptions(); } }
         public StopAction StopAction { get => stopAction; set => stopAction = value; }
 
         /// <summary>Raised once faded out (after End) or stopped, in the inspector's list.</summary>

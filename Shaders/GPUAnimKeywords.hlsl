@@ -38,8 +38,12 @@
     #define GPUANIM_PRECISION GPUANIM_PRECISION_RGB24
 #endif
 
-// Fragment colour for a blend mode: opaque drops fully faded pixels, additive fades by
-// darkening, alpha blend fades by alpha.
+// Alpha below which an opaque pixel, and any depth or shadow, is dropped: the same in every
+// pass, so depth matches colour.
+#define GPUANIM_ALPHA_CUTOFF 0.5
+
+// Fragment colour for a blend mode: opaque drops faded pixels, additive fades by darkening,
+// alpha blend fades by alpha.
 float4 GPUAnimBlendColor(float4 color, float alpha)
 {
 #if defined(_BLEND_ADDITIVE)
@@ -47,7 +51,7 @@ float4 GPUAnimBlendColor(float4 color, float alpha)
 #elif defined(_BLEND_ALPHA)
     return float4(color.rgb, color.a * alpha);
 #else
-    clip(alpha - 0.001);
+    clip(alpha - GPUANIM_ALPHA_CUTOFF);
     return float4(color.rgb, 1.0);
 #endif
 }

@@ -32,7 +32,8 @@ Shader "GPUAnimBaker/Unlit"
 
     SubShader
     {
-        Tags { "RenderType" = "Opaque" "Queue" = "Geometry" "IgnoreProjector" = "True" }
+        // Batching would pre-transform the mesh; the positions come from the map in object space.
+        Tags { "RenderType" = "Opaque" "Queue" = "Geometry" "IgnoreProjector" = "True" "DisableBatching" = "True" }
         LOD 100
 
         Pass
@@ -46,6 +47,7 @@ Shader "GPUAnimBaker/Unlit"
 
             CGPROGRAM
             #pragma target 3.0
+            #pragma exclude_renderers gles d3d11_9x
             #pragma vertex GPUAnimVert
             #pragma fragment GPUAnimFrag
             #pragma multi_compile_instancing
@@ -67,6 +69,7 @@ Shader "GPUAnimBaker/Unlit"
 
             CGPROGRAM
             #pragma target 3.0
+            #pragma exclude_renderers gles d3d11_9x
             #pragma vertex GPUAnimShadowVert
             #pragma fragment GPUAnimShadowFrag
             #pragma multi_compile_instancing

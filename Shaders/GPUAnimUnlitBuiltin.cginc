@@ -77,13 +77,12 @@ float4 GPUAnimFrag(GPUAnimVaryings input) : SV_Target
     return color;
 }
 
-// Shadow caster: the animated pose casts the shadow (no T-pose); copies fainter than half
-// do not cast one.
+// Shadow caster: the animated pose casts the shadow (no T-pose); copies fainter than
+// GPUANIM_ALPHA_CUTOFF do not cast one.
 
 struct GPUAnimShadowInput
 {
     float4 vertex;
-    float3 normal;
 };
 
 struct GPUAnimShadowVaryings
@@ -100,18 +99,18 @@ GPUAnimShadowVaryings GPUAnimShadowVert(GPUAnimAttributes input)
     UNITY_INITIALIZE_OUTPUT(GPUAnimShadowVaryings, o);
     UNITY_INITIALIZE_VERTEX_OUTPUT_STEREO(o);
     GPUAnimVertex anim = GPUAnimAnimateVertex(input.uv3);
-    // The baked mesh keeps no normals: depth bias only, no normal offset.
+    // The baked mesh keeps no normals: depth bias only (the normal-offset variant would
+    // normalize a zero normal).
     GPUAnimShadowInput v;
     v.vertex = float4(anim.positionOS, 1.0);
-    v.normal = float3(0.0, 0.0, 0.0);
-    TRANSFER_SHADOW_CASTER_NORMALOFFSET(o)
+    TRANSFER_SHADOW_CASTER(o)
     o.alpha = anim.alpha;
     return o;
 }
 
 float4 GPUAnimShadowFrag(GPUAnimShadowVaryings i) : SV_Target
 {
-    clip(i.alpha - 0.5);
+    clip(i.alpha - GPUANIM_ALPHA_CUTOFF);
     SHADOW_CASTER_FRAGMENT(i)
 }
 

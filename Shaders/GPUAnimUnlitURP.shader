@@ -34,13 +34,15 @@ Shader "GPUAnimBaker/URP/Unlit"
 
     SubShader
     {
-        Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "Opaque" "Queue" = "Geometry" "IgnoreProjector" = "True" }
+        // Batching would pre-transform the mesh; the positions come from the map in object space.
+        Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "Opaque" "Queue" = "Geometry" "IgnoreProjector" = "True" "DisableBatching" = "True" }
         LOD 100
 
         Pass
         {
             Name "Unlit"
-            Tags { "LightMode" = "UniversalForward" }
+            // No LightMode: URP draws it as SRPDefaultUnlit, in forward and in deferred (URP 12+
+            // draws UniversalForward-only opaques in no deferred pass).
             Blend [_SrcBlend] [_DstBlend]
             ZWrite [_ZWrite]
             Cull [_Cull]
@@ -48,6 +50,8 @@ Shader "GPUAnimBaker/URP/Unlit"
 
             HLSLPROGRAM
             #pragma target 3.0
+            #pragma prefer_hlslcc gles
+            #pragma exclude_renderers gles d3d11_9x
             #pragma vertex GPUAnimVert
             #pragma fragment GPUAnimFrag
             #pragma multi_compile_instancing
@@ -72,6 +76,8 @@ Shader "GPUAnimBaker/URP/Unlit"
 
             HLSLPROGRAM
             #pragma target 3.0
+            #pragma prefer_hlslcc gles
+            #pragma exclude_renderers gles d3d11_9x
             #pragma vertex GPUAnimShadowVert
             #pragma fragment GPUAnimDepthFrag
             #pragma multi_compile_instancing
@@ -94,6 +100,8 @@ Shader "GPUAnimBaker/URP/Unlit"
 
             HLSLPROGRAM
             #pragma target 3.0
+            #pragma prefer_hlslcc gles
+            #pragma exclude_renderers gles d3d11_9x
             #pragma vertex GPUAnimDepthVert
             #pragma fragment GPUAnimDepthFrag
             #pragma multi_compile_instancing

@@ -1,5 +1,5 @@
 // GPU Anim Baker: ShadowCaster and DepthOnly passes of GPUAnimBaker/URP/Unlit. The animated
-// pose writes depth and casts the shadow (no T-pose); copies fainter than half do neither.
+// pose writes depth and casts the shadow (no T-pose); copies fainter than GPUANIM_ALPHA_CUTOFF do neither.
 
 #ifndef GPUANIMBAKER_UNLIT_URP_DEPTH_PASS_HLSL
 #define GPUANIMBAKER_UNLIT_URP_DEPTH_PASS_HLSL
@@ -54,7 +54,7 @@ GPUAnimDepthVaryings GPUAnimDepthVert(GPUAnimAttributes input)
 
 float4 GPUAnimDepthFrag(GPUAnimDepthVaryings input) : SV_Target
 {
-    clip(input.alpha - 0.5);
+    clip(input.alpha - GPUANIM_ALPHA_CUTOFF);
     return 0;
 }
 

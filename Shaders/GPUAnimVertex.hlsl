@@ -5,6 +5,10 @@
 #ifndef GPUANIMBAKER_VERTEX_HLSL
 #define GPUANIMBAKER_VERTEX_HLSL
 
+// The package's clock (GPUAnimClock): scaled seconds that only move forward, the same in every
+// pipeline, set once per frame for all materials. Not a material property.
+float _GPUAnimTime;
+
 GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
 {
     float4 timeFrom = GPUANIM_INSTANCE(_AnimTimeFrom);
@@ -12,7 +16,7 @@ GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
         GPUANIM_INSTANCE(_AnimTime));
     GPUAnimPlayback from = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClipFrom), timeFrom.w,
         float4(timeFrom.xyz, -1.0));
-    return GPUAnimAnimate(_AnimMap, _AnimMapLow, _AnimMap_TexelSize, uv3, _Time.y, to, from,
+    return GPUAnimAnimate(_AnimMap, _AnimMapLow, _AnimMap_TexelSize, uv3, _GPUAnimTime, to, from,
         GPUANIM_INSTANCE(_AnimFade), _SamplerParams, _SamplerScale,
         float4(_CopyCount, _FadeStep, _AnimStep, 0.0), _OffsetStep.xyz,
         _HardwareBlend > 0.5, GPUANIM_PLAY_MODE, GPUANIM_DISPLAY_MODE, GPUANIM_PRECISION);

@@ -20,7 +20,7 @@ namespace GPUAnimBaker
             "  -gpuanim-keep normals,uv,...|none       mesh channels to keep (default uv)\n" +
             "  -gpuanim-sample-rate FPS                sample-rate override for every clip (default: each clip's rate)\n" +
             "  -gpuanim-16bit-only                     refuse meshes that need 32-bit indices\n" +
-            "  -gpuanim-shader NAME                    shader of the baked materials (default GPUAnimBaker/Unlit; URP: GPUAnimBaker/URP/Unlit)\n" +
+            "  -gpuanim-shader NAME                    shader of the baked materials (default: GPUAnimBaker/Unlit, or GPUAnimBaker/URP/Unlit under URP)\n" +
             "  -gpuanim-normalize                      mark the models for the import rules and re-import them first\n" +
             "  -gpuanim-export FOLDER                  also write a validation bundle per model to FOLDER/<model> (outside Assets)\n" +
             "Every clip of each model is baked; a clip loops when its wrap mode or loop time says so.";
@@ -35,7 +35,8 @@ namespace GPUAnimBaker
         public bool Normalize;
 
         /// <summary>Shader of the baked materials, by name.</summary>
-        public string ShaderName = ShaderNames.Unlit;
+        /// <summary>Shader of the baked materials; empty: the project's pipeline default.</summary>
+        public string ShaderName = "";
 
         /// <summary>Folder the validation bundles go to, or null for none.</summary>
         public string ExportFolder;

@@ -59,7 +59,7 @@ namespace GPUAnimBaker
             { "defaultInspector", new[] { "Switch to Default Inspector", "切到默认界面" } },
             { "customInspector", new[] { "Switch to GPU Anim Panel", "切到GPU动画面板" } },
             { "noCopies", new[] { "The baked mesh holds no afterimage copies: rebake it with copies for this display mode.", "烘焙网格没有残影副本:请设置残影数量后重新烘焙。" } },
-            { "keywordsRepaired", new[] { "Keywords were inconsistent and have been set from the panel.", "Keywords不一致,已按面板设置修正。" } },
+            { "repairKeywords", new[] { "Repair Keywords (one per group)", "修正Keywords(每组一个)" } },
         };
 
         public static IEnumerable<string> Keys => Table.Keys;

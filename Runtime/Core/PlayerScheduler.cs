@@ -39,6 +39,13 @@ namespace GPUAnimBaker
             SiftUp(heap.Count - 1);
         }
 
+        /// <summary>Forgets every request.</summary>
+        public void Clear()
+        {
+            heap.Clear();
+            stamps.Clear();
+        }
+
         /// <summary>Forgets a player (destroyed or disabled).</summary>
         public void Cancel(T player)
         {

@@ -26,16 +26,16 @@ namespace GPUAnimBaker
     /// The life of one GPU-animated effect (fade-in, loop, End(), fade-out, stopped) as the
     /// per-instance shader properties that express it. Every method that changes what the shader
     /// must show bumps <see cref="Version"/>; nothing changes between calls, so a player writes
-    /// its MaterialPropertyBlock only after a call, never per frame. Times are the shader's
-    /// <c>_Time.y</c> (Unity's scaled time since level load).
+    /// its MaterialPropertyBlock only after a call, never per frame. Times are the shader's clock,
+    /// <c>_GPUAnimTime</c> (scaled seconds that only move forward).
     /// </summary>
     public sealed class PlayerStateMachine
     {
         readonly PlayerOptions options;
         PlayerClip clip;
         PlayerClip fromClip;
-        // end: when the fade-out finishes (alpha 0); negative while not ended. Shader time is
-        // never negative, so a finish time is not either.
+        // end: when the fade-out finishes (alpha 0); negative while not ended. The shader's clock
+        // is never negative, so a finish time is not either.
         double start, offset, speed, end = -1.0;
         double fadeIn, fadeOut;
         double crossStart, crossDuration;
@@ -222,20 +222,6 @@ namespace GPUAnimBaker
             fromOffset = fromTime - (now - fromStart) * fromSpeed;
             Version++;
             return true;
-        }
-
-        /// <summary>
-        /// Moves every time the shader reads by <paramref name="delta"/> seconds, when the clock it
-        /// counts from restarts (Unity's time since level load, after a scene load): the effect goes
-        /// on where it was. A finished fade-out stays finished.
-        /// </summary>
-        public void ShiftTime(double delta)
-        {
-            start += delta;
-            crossStart += delta;
-            fromStart += delta;
-            if (end >= 0.0) end = Math.Max(0.0, end + delta);
-            Version++;
         }
 
         /// <summary>Advances the state at <paramref name="now"/>: fade-in to loop, fade-out to stopped. Writes nothing.</summary>

@@ -7,6 +7,7 @@ namespace GPUAnimBaker.Internal
     {
         public static readonly int AnimMap = Shader.PropertyToID(ShaderPropertyNames.AnimMap);
         public static readonly int AnimMapLow = Shader.PropertyToID(ShaderPropertyNames.AnimMapLow);
+        public static readonly int AnimMapTexelSize = Shader.PropertyToID(ShaderPropertyNames.AnimMap + "_TexelSize");
         public static readonly int SamplerParams = Shader.PropertyToID(ShaderPropertyNames.SamplerParams);
         public static readonly int SamplerScale = Shader.PropertyToID(ShaderPropertyNames.SamplerScale);
         public static readonly int CopyCount = Shader.PropertyToID(ShaderPropertyNames.CopyCount);
@@ -29,7 +30,12 @@ namespace GPUAnimBaker.Internal
 
         public static void WriteMaps(MaterialPropertyBlock block, GPUAnimMapSet maps)
         {
-            if (maps.Map != null) block.SetTexture(AnimMap, maps.Map);
+            if (maps.Map != null)
+            {
+                block.SetTexture(AnimMap, maps.Map);
+                // Written too: the decode addresses texels with it.
+                block.SetVector(AnimMapTexelSize, new Vector4(1f / maps.Map.width, 1f / maps.Map.height, maps.Map.width, maps.Map.height));
+            }
             if (maps.Low != null) block.SetTexture(AnimMapLow, maps.Low);
         }
 

@@ -39,7 +39,7 @@ namespace GPUAnimBaker.Tests
             Assert.AreEqual(1, options.Mesh.Copies);
             Assert.AreEqual(MeshChannelNames.Default, options.Mesh.Keep);
             Assert.IsNull(options.ExportFolder);
-            Assert.AreEqual("GPUAnimBaker/Unlit", options.ShaderName);
+            Assert.AreEqual("", options.ShaderName, "the pipeline decides");
         }
 
         [TestCase(new[] { "-batchmode" }, "no model to bake")]

@@ -257,28 +257,6 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void ShiftTime_AfterTheClockRestarts_GoesOnWhereItWas()
-        {
-            var m = Machine(fadeIn: 1f, fadeOut: 1f);
-            m.Play(100.0, Run);
-            m.CrossFade(100.5, Walk, 1f);
-            var alpha = m.AlphaAt(100.75);
-            var time = m.PlayTimeAt(100.75);
-            var weight = m.CrossFadeWeightAt(100.75);
-            m.ShiftTime(-100.75);
-            Assert.AreEqual(alpha, m.AlphaAt(0.0), Tight);
-            Assert.AreEqual(time, m.PlayTimeAt(0.0), Tight);
-            Assert.AreEqual(weight, m.CrossFadeWeightAt(0.0), Tight);
-            m.End(0.5);
-            m.ShiftTime(-0.25);
-            Assert.AreEqual(0.5, m.AlphaAt(0.75), Tight, "the fade-out goes on: it finishes at 1.5 - 0.25");
-            m.Update(2.0);
-            Assert.AreEqual(PlayerState.Stopped, m.State);
-            m.ShiftTime(-50.0);
-            Assert.AreEqual(0.0, m.AlphaAt(0.0), "a finished fade-out stays finished");
-        }
-
-        [Test]
         public void Play_InvalidClip_Throws()
         {
             Assert.Throws<ArgumentException>(() => Machine().Play(0.0, default(PlayerClip)));

@@ -15,6 +15,7 @@ namespace UnityEditor
     public class MaterialEditor : Editor
     {
         public void PropertiesDefaultGUI(MaterialProperty[] props) { throw new NotImplementedException(); }
+        public bool EnableInstancingField() { throw new NotImplementedException(); }
         public void RegisterPropertyChangeUndo(string label) { throw new NotImplementedException(); }
         public void TextureScaleOffsetProperty(MaterialProperty property) { throw new NotImplementedException(); }
         public Rect TexturePropertySingleLine(GUIContent label, MaterialProperty textureProp) { throw new NotImplementedException(); }

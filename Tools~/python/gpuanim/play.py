@@ -160,7 +160,7 @@ class Player:
 
     def run(self, times: Sequence[float], afterimage: Afterimage = Afterimage(),
             instances: Sequence[Instance] = (Instance(),)) -> PlayResult:
-        """Positions and alpha of every vertex and copy, at each time (seconds, `_Time.y`)."""
+        """Positions and alpha of every vertex and copy, at each time (seconds, `_GPUAnimTime`)."""
         ctx = context()
         m, clip = self.manifest, self.clip
         identity = tuple(np.eye(4, dtype=np.float32).flatten())
@@ -210,6 +210,7 @@ class Player:
         import moderngl
         for i, t in enumerate(times):
             self.set("_Time", (t / 20.0, t, 2.0 * t, 3.0 * t))
+            self.set("_GPUAnimTime", t)
             vao.transform(out, mode=moderngl.POINTS, vertices=len(uv3), instances=len(instances))
             error = ctx.error
             if error != "GL_NO_ERROR":
@@ -239,7 +240,7 @@ def main(argv=None) -> int:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("bundle", type=Path)
     parser.add_argument("--clip", required=True)
-    parser.add_argument("--times", required=True, help="comma-separated seconds (the shader's _Time.y)")
+    parser.add_argument("--times", required=True, help="comma-separated seconds (the shader clock, _GPUAnimTime)")
     parser.add_argument("--mode", default="loop", choices=sorted(PLAY_KEYWORDS))
     parser.add_argument("--pipeline", default="builtin", choices=sorted(SHADER_FILES))
     parser.add_argument("--pass", dest="pass_name", default="Unlit", help="shader pass (Unlit, ShadowCaster, DepthOnly)")

@@ -15,17 +15,17 @@ float4 unity_FogColor;
 #define UNITY_INITIALIZE_OUTPUT(type, name) name = (type)0;
 #define TRANSFORM_TEX(tex, name) (tex.xy * name##_ST.xy + name##_ST.zw)
 
+float4 UnityObjectToClipPos(float3 positionOS)
+{
+    return mul(unity_MatrixVP, mul(unity_ObjectToWorld, float4(positionOS, 1.0)));
+}
+
 float4 UnityObjectToClipPos(float4 positionOS)
 {
-    return mul(unity_MatrixVP, mul(unity_ObjectToWorld, float4(positionOS.xyz, 1.0)));
+    return UnityObjectToClipPos(positionOS.xyz);
 }
 
 // Shadow caster (directional and spot lights: SHADOWS_DEPTH).
-float4 UnityClipSpaceShadowCasterPos(float4 vertex, float3 normal)
-{
-    return UnityObjectToClipPos(vertex);
-}
-
 float4 UnityApplyLinearShadowBias(float4 clipPos)
 {
     clipPos.z += saturate(unity_LightShadowBias.x / clipPos.w);
@@ -33,7 +33,7 @@ float4 UnityApplyLinearShadowBias(float4 clipPos)
 }
 
 #define V2F_SHADOW_CASTER float4 pos : SV_POSITION
-#define TRANSFER_SHADOW_CASTER_NORMALOFFSET(o) o.pos = UnityClipSpaceShadowCasterPos(v.vertex, v.normal); o.pos = UnityApplyLinearShadowBias(o.pos);
+#define TRANSFER_SHADOW_CASTER(o) o.pos = UnityObjectToClipPos(v.vertex.xyz); o.pos = UnityApplyLinearShadowBias(o.pos);
 #define SHADOW_CASTER_FRAGMENT(i) return 0;
 
 // Fog.
