@@ -59,7 +59,7 @@ def main():
             print("%-8s %-9s %-16s %-10s %8d %13d %9.2f" % (pipeline, play, display, precision, samples, ops,
                                                            ops / base_ops))
     print("fetches per vertex executed: rgb24 and rgb24-axis 1 (hardware blend, one row per frame) or 2;"
-          " rgb24x2 4; half 2; the baseline 1 (and no frame blending)")
+          " rgb24x2 4; half 2; twice that only while a cross-fade runs; the baseline 1 (and no frame blending)")
 
 
 if __name__ == "__main__":
