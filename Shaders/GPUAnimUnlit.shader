@@ -47,7 +47,7 @@ Shader "GPUAnimBaker/Unlit"
 
             CGPROGRAM
             #pragma target 3.0
-            #pragma exclude_renderers gles d3d11_9x
+            #pragma exclude_renderers gles
             #pragma vertex GPUAnimVert
             #pragma fragment GPUAnimFrag
             #pragma multi_compile_instancing
@@ -69,7 +69,7 @@ Shader "GPUAnimBaker/Unlit"
 
             CGPROGRAM
             #pragma target 3.0
-            #pragma exclude_renderers gles d3d11_9x
+            #pragma exclude_renderers gles
             #pragma vertex GPUAnimShadowVert
             #pragma fragment GPUAnimShadowFrag
             #pragma multi_compile_instancing

@@ -51,7 +51,7 @@ Shader "GPUAnimBaker/URP/Unlit"
             HLSLPROGRAM
             #pragma target 3.0
             #pragma prefer_hlslcc gles
-            #pragma exclude_renderers gles d3d11_9x
+            #pragma exclude_renderers gles
             #pragma vertex GPUAnimVert
             #pragma fragment GPUAnimFrag
             #pragma multi_compile_instancing
@@ -77,7 +77,7 @@ Shader "GPUAnimBaker/URP/Unlit"
             HLSLPROGRAM
             #pragma target 3.0
             #pragma prefer_hlslcc gles
-            #pragma exclude_renderers gles d3d11_9x
+            #pragma exclude_renderers gles
             #pragma vertex GPUAnimShadowVert
             #pragma fragment GPUAnimDepthFrag
             #pragma multi_compile_instancing
@@ -101,7 +101,7 @@ Shader "GPUAnimBaker/URP/Unlit"
             HLSLPROGRAM
             #pragma target 3.0
             #pragma prefer_hlslcc gles
-            #pragma exclude_renderers gles d3d11_9x
+            #pragma exclude_renderers gles
             #pragma vertex GPUAnimDepthVert
             #pragma fragment GPUAnimDepthFrag
             #pragma multi_compile_instancing
