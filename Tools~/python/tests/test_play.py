@@ -330,3 +330,35 @@ def test_gpuanim_play_cli_writes_positions(bundles, walk, tmp_path):
     missing = subprocess.run(command[:5] + ["Nope"] + command[6:], capture_output=True, text=True, env=env)
     assert missing.returncode == 2 and "no clip 'Nope'" in missing.stderr
 
+
+
+TRACE = BAKE.parent / "gpuanim-player-trace"
+
+
+@pytest.mark.skipif(not TRACE.is_file(), reason=f"{TRACE} is missing: run .ci/setup")
+def test_shader_shows_what_the_core_player_state_machine_says(bundles):
+    """The C# state machine's properties, replayed in the shader, give its alpha, time and blend."""
+    import json
+    import subprocess
+    bundle = bundles.bake("Fox", "rgb24")
+    probe = Player(bundle, "Run", "builtin", "loop", instancing=True, compiler=bundles.compiler)
+    clips = {c.first_row: c for c in probe.manifest.clips}
+    run, walk = clips[0], next(c for c in probe.manifest.clips if c.name == "Walk")
+    arg = lambda c: "%d,%d,%d,%d,%r" % (c.first_row, c.frames, c.rows_per_frame, 1 if c.loop else 0, c.length)
+    lines = subprocess.run([str(TRACE), arg(run), arg(walk)], capture_output=True, text=True, check=True).stdout.splitlines()
+    assert len(lines) >= 10
+    single = {name: Player(bundle, name, "builtin", "loop", compiler=bundles.compiler) for name in ("Run", "Walk")}
+    tight = 1e-4 * np.abs(probe.manifest.bounds_max).max()
+    for line in lines:
+        t = json.loads(line)
+        to_clip, from_clip = clips[int(t["clip"][0])], clips[int(t["clipFrom"][0])]
+        instance = Instance(start=t["time"][0], offset=t["time"][1], speed=t["time"][2], end=t["time"][3],
+                            clip=to_clip.name, fade_in=t["fade"][0], fade_out=t["fade"][1],
+                            cross_start=t["fade"][2], cross_duration=t["fade"][3], from_clip=from_clip.name,
+                            from_start=t["timeFrom"][0], from_offset=t["timeFrom"][1], from_speed=t["timeFrom"][2])
+        got = probe.run([t["now"]], instances=[instance])
+        assert abs(got.alpha[0, 0, 0, 0] - t["alpha"]) <= 1e-5, t["name"]
+        to_pose = single[to_clip.name].run([t["playTime"]]).positions[0, 0, 0]
+        from_pose = single[from_clip.name].run([t["fromPlayTime"]]).positions[0, 0, 0]
+        expected = (1 - t["weight"]) * from_pose + t["weight"] * to_pose
+        assert np.abs(got.positions[0, 0, 0] - expected).max() <= tight, t["name"]
