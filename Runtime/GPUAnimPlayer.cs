@@ -165,6 +165,8 @@ namespace GPUAnimBaker
             if (block == null) block = new MaterialPropertyBlock();
             foreach (var renderer in renderers)
             {
+                // Destroyed along with the player (OnDisable while the hierarchy goes away).
+                if (renderer == null) continue;
                 renderer.GetPropertyBlock(block);
                 GPUAnimPropertyIds.Write(block, p);
                 // Per-clip layout: each clip has its own maps.
