@@ -1,5 +1,3 @@
-using System;
-
 namespace GPUAnimBaker
 {
     /// <summary>Axis-aligned bounds of positions stored as interleaved xyz floats.</summary>
@@ -35,10 +33,5 @@ namespace GPUAnimBaker
         public double Max(int axis) => axis == 0 ? MaxX : axis == 1 ? MaxY : MaxZ;
 
         public double Size(int axis) => Max(axis) - Min(axis);
-
-        /// <summary>Largest coordinate magnitude; the scale of float noise in decoding.</summary>
-        public double MaxMagnitude =>
-            Math.Max(Math.Max(Math.Max(Math.Abs(MinX), Math.Abs(MaxX)), Math.Max(Math.Abs(MinY), Math.Abs(MaxY))),
-                Math.Max(Math.Abs(MinZ), Math.Abs(MaxZ)));
     }
 }

@@ -69,9 +69,6 @@ namespace GPUAnimBaker
             }
         }
 
-        /// <summary>The position a decoder reads back for stored integers (the inverse of <see cref="Quantize"/>).</summary>
-        public double Dequantize(int axis, int stored) => samplerParams.Denormalize(axis, (double)stored / levels);
-
         static void WriteHalf(byte[] map, int texel, float x, float y, float z)
         {
             var i = 8 * texel;
