@@ -32,20 +32,10 @@ namespace GPUAnimBaker.Editor
                     var path = paths[i];
                     try
                     {
-                        if (normalize) ModelNormalizer.Normalize(ModelPathOf(path));
-                        var asset = AssetDatabase.LoadAssetAtPath<GameObject>(path);
-                        if (asset == null) throw new BakeException(path, "no model or prefab at this path; pass a project path such as Assets/Models/Fox.fbx");
-                        var source = ModelReader.Read(asset);
-                        var job = new BakeJob
-                        {
-                            Source = source,
-                            Request = DefaultRequest(source, maps, mesh, sampleRate),
-                            Shader = shader,
-                            ExportFolder = exportRoot == null ? null : Path.Combine(exportRoot, OutputNames.ModelName(path))
-                        };
                         var index = i;
-                        var outcome = ModelBaker.Bake(job, (info, done) => EditorUtility.DisplayCancelableProgressBar(
-                            $"GPU Anim Baker: model {index + 1} of {paths.Count}", path + ": " + info, (index + done) / paths.Count));
+                        var outcome = BakeOne(path, maps, mesh, sampleRate, shader, exportRoot, normalize, (info, done) =>
+                            EditorUtility.DisplayCancelableProgressBar($"GPU Anim Baker: model {index + 1} of {paths.Count}", path + ": " + info,
+                                (index + done) / paths.Count));
                         Debug.Log($"GPU Anim Baker: baked {path}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
                     }
                     catch (BakeException e)
@@ -64,6 +54,27 @@ namespace GPUAnimBaker.Editor
                 EditorUtility.ClearProgressBar();
             }
             return failures;
+        }
+
+        /// <summary>
+        /// Bakes the model or prefab at <paramref name="path"/> with every Legacy clip; throws
+        /// <see cref="BakeException"/> (bad input, nothing written) or OperationCanceledException.
+        /// </summary>
+        public static BakeOutcome BakeOne(string path, BakeSettings maps, MeshBuildSettings mesh, float sampleRate, Shader shader,
+            string exportRoot, bool normalize, ModelSampler.Progress progress)
+        {
+            if (normalize) ModelNormalizer.Normalize(ModelPathOf(path));
+            var asset = AssetDatabase.LoadAssetAtPath<GameObject>(path);
+            if (asset == null) throw new BakeException(path, "no model or prefab at this path; pass a project path such as Assets/Models/Fox.fbx");
+            var source = ModelReader.Read(asset);
+            var job = new BakeJob
+            {
+                Source = source,
+                Request = DefaultRequest(source, maps, mesh, sampleRate),
+                Shader = shader,
+                ExportFolder = exportRoot == null ? null : Path.Combine(exportRoot, OutputNames.ModelName(path))
+            };
+            return ModelBaker.Bake(job, progress);
         }
 
         static string ModelPathOf(string path)

@@ -149,9 +149,9 @@ namespace GPUAnimBaker.Editor
             EditorGUILayout.FloatField(T("copyCount"), copies.floatValue);
             EditorGUI.EndDisabledGroup();
             if (copies.floatValue < 2f) EditorGUILayout.HelpBox(T("noCopies"), MessageType.Warning);
-            Float(FindProperty("_FadeStep", properties, true), T("fadeStep"));
-            Float(FindProperty("_AnimStep", properties, true), T("animStep"));
-            if (MaterialSetup.Drifts(display)) Vector(FindProperty("_OffsetStep", properties, true), T("offsetStep"));
+            Float(FindProperty(ShaderPropertyNames.FadeStep, properties, true), T("fadeStep"));
+            Float(FindProperty(ShaderPropertyNames.AnimStep, properties, true), T("animStep"));
+            if (MaterialSetup.Drifts(display)) Vector(FindProperty(ShaderPropertyNames.OffsetStep, properties, true), T("offsetStep"));
         }
 
         void DrawButtons(MaterialEditor editor, Material[] materials)

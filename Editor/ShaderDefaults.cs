@@ -5,12 +5,14 @@ namespace GPUAnimBaker.Editor
 {
     /// <summary>
     /// The shader baked materials get unless the artist picks another: the project's pipeline decides
-    /// (URP's shader when a scriptable render pipeline is active). The bake window also holds the
+    /// (URP's shader when a scriptable render pipeline is active, by the quality level's or the
+    /// Graphics settings' pipeline asset: GraphicsSettings.currentRenderPipeline; renderPipelineAsset is
+    /// obsolete in Unity 6). The bake window also holds the
     /// Built-in one as a default reference in BakeWindow.cs.meta; batch mode looks it up by name.
     /// </summary>
     static class ShaderDefaults
     {
-        static bool Scriptable => GraphicsSettings.renderPipelineAsset != null;
+        static bool Scriptable => GraphicsSettings.currentRenderPipeline != null;
 
         /// <summary>The shader named <paramref name="chosen"/>, or the project's default for an empty or other-pipeline default name.</summary>
         public static Shader Choose(string chosen) => Shader.Find(ShaderNames.Choose(chosen, Scriptable));

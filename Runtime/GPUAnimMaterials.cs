@@ -39,6 +39,18 @@ namespace GPUAnimBaker
             material.renderQueue = state.RenderQueue;
         }
 
+        /// <summary>
+        /// Sets the afterimage steps of <paramref name="material"/>: the alpha each copy loses, the
+        /// seconds of animation between copies, and each copy's object-space offset (the drifting
+        /// looks). The copies themselves are in the baked mesh (the bake window's afterimage copies).
+        /// </summary>
+        public static void SetAfterimageSteps(Material material, float fadeStep, float animStep, Vector3 offsetStep)
+        {
+            material.SetFloat(GPUAnimPropertyIds.FadeStep, fadeStep);
+            material.SetFloat(GPUAnimPropertyIds.AnimStep, animStep);
+            material.SetVector(GPUAnimPropertyIds.OffsetStep, new Vector4(offsetStep.x, offsetStep.y, offsetStep.z, 0f));
+        }
+
         /// <summary>The settings a material's keywords and render state express.</summary>
         public static MaterialSettings ReadSettings(Material material) =>
             MaterialSetup.Read(material.shaderKeywords, (int)material.GetFloat("_ColorMask"), material.renderQueue);

@@ -2,7 +2,9 @@
 
 Unity imports every file and folder of a package except those whose name starts with
 '.' or ends with '~'; each needs a committed .meta with a unique GUID, or Unity ignores
-it in a package installed from git (which is immutable).
+it in a package installed from git (which is immutable). The contents of each sample
+(a folder in Samples~/) are imported too, once the Package Manager copies the sample into
+Assets/, so they are held to the same rule; the sample folder itself gets its .meta there.
 
 Usage::
 
@@ -53,12 +55,28 @@ def git_ignored(root):
     return lambda path: path not in kept
 
 
+def sample_roots(root):
+    """The sample folders, relative to root: each folder in Samples~/ that Unity would import."""
+    samples = os.path.join(root, "Samples~")
+    if not os.path.isdir(samples):
+        return []
+    return [os.path.join("Samples~", d) for d in sorted(os.listdir(samples))
+            if os.path.isdir(os.path.join(samples, d)) and not hidden(d)]
+
+
+def walk(root):
+    """os.walk over the package and the contents of each sample, skipping what Unity skips."""
+    for top in [root] + [os.path.join(root, s) for s in sample_roots(root)]:
+        for folder, dirs, files in os.walk(top):
+            dirs[:] = sorted(d for d in dirs if not hidden(d))
+            yield folder, dirs, files
+
+
 def imported_paths(root):
     """Relative paths of every file and folder Unity imports, .meta files and git-ignored files excluded."""
     ignored = git_ignored(root)
     paths = []
-    for folder, dirs, files in os.walk(root):
-        dirs[:] = sorted(d for d in dirs if not hidden(d))
+    for folder, dirs, files in walk(root):
         rel = os.path.relpath(folder, root)
         for name in dirs:
             paths.append(os.path.normpath(os.path.join(rel, name)))
@@ -97,8 +115,7 @@ def problems(root):
         if other != path:
             found.append("%s.meta: GUID %s is also used by %s.meta" % (path, match.group(1), other))
     imported = set(imported_paths(root))
-    for folder, dirs, files in os.walk(root):
-        dirs[:] = [d for d in dirs if not hidden(d)]
+    for folder, dirs, files in walk(root):
         for name in files:
             if name.endswith(".meta") and not hidden(name):
                 asset = os.path.normpath(os.path.join(os.path.relpath(folder, root), name[:-5]))

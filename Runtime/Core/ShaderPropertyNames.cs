@@ -27,6 +27,15 @@ namespace GPUAnimBaker
         /// <summary>Afterimage copies the baked mesh holds (1 without a trail).</summary>
         public const string CopyCount = "_CopyCount";
 
+        /// <summary>Afterimage: alpha lost per copy.</summary>
+        public const string FadeStep = "_FadeStep";
+
+        /// <summary>Afterimage: seconds of animation between copies.</summary>
+        public const string AnimStep = "_AnimStep";
+
+        /// <summary>Afterimage: object-space offset (xyz) per copy, for the drifting looks.</summary>
+        public const string OffsetStep = "_OffsetStep";
+
         /// <summary>Per instance: (start time, time offset, speed, fade-out finish time; negative: not ended).</summary>
         public const string AnimTime = "_AnimTime";
 

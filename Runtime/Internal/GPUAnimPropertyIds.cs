@@ -11,6 +11,9 @@ namespace GPUAnimBaker.Internal
         public static readonly int SamplerParams = Shader.PropertyToID(ShaderPropertyNames.SamplerParams);
         public static readonly int SamplerScale = Shader.PropertyToID(ShaderPropertyNames.SamplerScale);
         public static readonly int CopyCount = Shader.PropertyToID(ShaderPropertyNames.CopyCount);
+        public static readonly int FadeStep = Shader.PropertyToID(ShaderPropertyNames.FadeStep);
+        public static readonly int AnimStep = Shader.PropertyToID(ShaderPropertyNames.AnimStep);
+        public static readonly int OffsetStep = Shader.PropertyToID(ShaderPropertyNames.OffsetStep);
         public static readonly int AnimClip = Shader.PropertyToID(ShaderPropertyNames.AnimClip);
         public static readonly int AnimLength = Shader.PropertyToID(ShaderPropertyNames.AnimLength);
         public static readonly int AnimTime = Shader.PropertyToID(ShaderPropertyNames.AnimTime);

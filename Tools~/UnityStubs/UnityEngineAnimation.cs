@@ -26,6 +26,8 @@ namespace UnityEngine
         public AnimationState this[string name] { get { throw new NotImplementedException(); } }
         public void Stop() { throw new NotImplementedException(); }
         public void Sample() { throw new NotImplementedException(); }
+        public AnimationClip clip { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+        public void AddClip(AnimationClip clip, string newName) { throw new NotImplementedException(); }
     }
 
     // 2019.4: artifacts/generated/OldBindingsForCsProjects/Animation/AnimationsBindings.gen.cs;
@@ -47,9 +49,25 @@ namespace UnityEngine
     // Modules/Animation/ScriptBindings/AnimationClip.bindings.cs
     public sealed class AnimationClip : Motion
     {
+        public AnimationClip() { throw new NotImplementedException(); }
         public float length { get { throw new NotImplementedException(); } }
+        public void SetCurve(string relativePath, Type type, string propertyName, AnimationCurve curve) { throw new NotImplementedException(); }
+        public void EnsureQuaternionContinuity() { throw new NotImplementedException(); }
+        public void ClearCurves() { throw new NotImplementedException(); }
         public float frameRate { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public WrapMode wrapMode { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public bool legacy { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+    }
+
+    // Runtime/Export/Animation/AnimationCurve.bindings.cs
+    public struct Keyframe
+    {
+        public Keyframe(float time, float value, float inTangent, float outTangent) { throw new NotImplementedException(); }
+    }
+
+    // Runtime/Export/Animation/AnimationCurve.bindings.cs
+    public class AnimationCurve
+    {
+        public AnimationCurve(params Keyframe[] keys) { throw new NotImplementedException(); }
     }
 }

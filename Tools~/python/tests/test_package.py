@@ -138,3 +138,43 @@ def test_fix_writes_missing_metas_with_fresh_guids(tree):
     assert metas.problems(str(tree)) == []
     with open(tree / "Shaders.meta", encoding="utf-8") as f:
         assert "folderAsset: yes" in f.read()
+
+
+def test_samples_are_declared_and_complete():
+    package = read_json("package.json")
+    samples = package["samples"]
+    assert samples, "package.json declares no sample"
+    declared = set()
+    for sample in samples:
+        assert sample["displayName"] and sample["description"], sample
+        folder = os.path.join(ROOT, *sample["path"].split("/"))
+        assert sample["path"].startswith("Samples~/") and os.path.isdir(folder), sample["path"]
+        declared.add(sample["path"])
+        sources = []
+        for sub, _, files in os.walk(folder):
+            sources += [os.path.join(sub, f) for f in files if f.endswith(".cs")]
+        asmdefs = [f for _, _, files in os.walk(folder) for f in files if f.endswith(".asmdef")]
+        assert not sources or asmdefs, f"{sample['path']}: C# without an assembly definition"
+        # A menu path the description names is a MenuItem of the sample.
+        match = re.search(r"Tools > [^.]+?(?= builds)", sample["description"])
+        if match:
+            menu = match.group(0).replace(" > ", "/")
+            text = "".join(open(p, encoding="utf-8").read() for p in sources)
+            assert f'"{menu}"' in text, f"{sample['path']}: no MenuItem {menu}"
+    on_disk = {"Samples~/" + d for d in os.listdir(os.path.join(ROOT, "Samples~"))
+               if os.path.isdir(os.path.join(ROOT, "Samples~", d))}
+    assert on_disk == declared, "every sample folder is declared in package.json, and only those"
+
+
+def test_sample_asmdef_is_editor_only_and_references_the_package():
+    asmdef = read_json("Samples~", "Demo", "Editor", "GPUAnimBaker.Samples.Demo.Editor.asmdef")
+    assert asmdef["includePlatforms"] == ["Editor"]
+    assert set(asmdef["references"]) == {"GPUAnimBaker.Core", "GPUAnimBaker.Runtime", "GPUAnimBaker.Editor"}
+
+
+def test_meta_check_covers_the_contents_of_samples(tree):
+    write(tree / "Samples~" / "Demo" / "Editor" / "Demo.cs")  # the sample folder itself needs no .meta
+    found = metas.problems(str(tree))
+    assert [p for p in found if p.startswith(os.path.join("Samples~", "Demo", "Editor") + ":")], found
+    assert [p for p in found if "Demo.cs: no .meta" in p], found
+    assert not [p for p in found if p.startswith(os.path.join("Samples~", "Demo") + ":")], found

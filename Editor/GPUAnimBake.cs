@@ -1,0 +1,37 @@
+using UnityEditor;
+using UnityEngine;
+
+namespace GPUAnimBaker.Editor
+{
+    /// <summary>
+    /// The bake for editor scripts: what the bake window's Bake button does, with every Legacy clip
+    /// of the model (each looping as its wrap mode or Loop Time says). The demo sample bakes with it.
+    /// </summary>
+    public static class GPUAnimBake
+    {
+        /// <summary>
+        /// Bakes the model or prefab at <paramref name="assetPath"/> (for example
+        /// "Assets/Models/Fox.fbx") into the folder beside it and returns the baked prefab. Its
+        /// <see cref="GPUAnimPlayer"/> holds the baked data asset, whose <see cref="GPUAnimData.Mesh"/>
+        /// and <see cref="GPUAnimData.Materials"/> are the baked mesh and materials. <paramref name="maps"/> and <paramref name="mesh"/>
+        /// default to the window's defaults; <paramref name="shader"/> null picks the project's pipeline
+        /// shader. Shows a cancellable progress bar. Throws <see cref="BakeException"/> naming the asset
+        /// and the fix, or OperationCanceledException when cancelled; either way nothing is written.
+        /// </summary>
+        public static GameObject Bake(string assetPath, BakeSettings maps = null, MeshBuildSettings mesh = null, Shader shader = null)
+        {
+            try
+            {
+                var outcome = BatchBaker.BakeOne(assetPath, maps ?? new BakeSettings(), mesh ?? new MeshBuildSettings(), 0f,
+                    ShaderDefaults.Choose(shader), null, false,
+                    (info, done) => EditorUtility.DisplayCancelableProgressBar("GPU Anim Baker", assetPath + ": " + info, done));
+                Debug.Log($"GPU Anim Baker: baked {assetPath}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
+                return outcome.Prefab;
+            }
+            finally
+            {
+                EditorUtility.ClearProgressBar();
+            }
+        }
+    }
+}

@@ -1,0 +1,90 @@
+using System;
+using System.Collections.Generic;
+
+namespace GPUAnimBaker.Samples.Demo
+{
+    /// <summary>
+    /// One of the seed's six afterimage looks as material settings: the recipes of
+    /// Documentation~/afterimages.md, in the order of the seed's picture.
+    /// </summary>
+    public sealed class AfterimageRecipe
+    {
+        public string Name;
+        public AnimDisplayMode DisplayMode;
+        public AnimBlendMode BlendMode;
+
+        /// <summary>_FadeStep: alpha lost per copy.</summary>
+        public float FadeStep;
+
+        /// <summary>_AnimStep: seconds of animation between copies.</summary>
+        public float AnimStep;
+
+        /// <summary>_OffsetStep: object-space offset per copy (the drifting looks).</summary>
+        public float OffsetX, OffsetY, OffsetZ;
+    }
+
+    /// <summary>Where a crowd member stands, which way it faces and how big it is.</summary>
+    public struct CrowdSpot
+    {
+        public float X, Z, YawDegrees, Scale;
+    }
+
+    /// <summary>The demo scene's content, decided without the engine: the six looks and the crowd.</summary>
+    public static class DemoLayout
+    {
+        /// <summary>Copies of the afterimage mesh: the live pose and three trailing copies.</summary>
+        public const int TrailCopies = 4;
+
+        /// <summary>The seed's six looks: normal, continuous trail, frame-skipping trail, motion blur and the two drifting trails.</summary>
+        public static AfterimageRecipe[] Recipes() => new[]
+        {
+            new AfterimageRecipe { Name = "1 Normal", DisplayMode = AnimDisplayMode.Normal, BlendMode = AnimBlendMode.Opaque },
+            new AfterimageRecipe { Name = "2 Continuous trail", DisplayMode = AnimDisplayMode.Trail, BlendMode = AnimBlendMode.AlphaBlend, FadeStep = 0.25f, AnimStep = 0.08f },
+            new AfterimageRecipe { Name = "3 Frame-skipping trail", DisplayMode = AnimDisplayMode.TrailSkip, BlendMode = AnimBlendMode.AlphaBlend, FadeStep = 0.25f, AnimStep = 0.16f },
+            new AfterimageRecipe { Name = "4 Motion blur", DisplayMode = AnimDisplayMode.MotionBlur, BlendMode = AnimBlendMode.AlphaBlend, FadeStep = 0f, AnimStep = 0.03f },
+            new AfterimageRecipe { Name = "5 Continuous trail, drifting", DisplayMode = AnimDisplayMode.TrailDrift, BlendMode = AnimBlendMode.Additive, FadeStep = 0.25f, AnimStep = 0.08f, OffsetX = -0.3f },
+            new AfterimageRecipe { Name = "6 Frame-skipping trail, drifting", DisplayMode = AnimDisplayMode.TrailSkipDrift, BlendMode = AnimBlendMode.Additive, FadeStep = 0.25f, AnimStep = 0.16f, OffsetX = -0.3f }
+        };
+
+        /// <summary>The largest offset one copy may drift from the previous one, per axis: the bake's trail offset, so the mesh bounds hold every look.</summary>
+        public static float[] TrailOffset()
+        {
+            var largest = new float[3];
+            foreach (var r in Recipes())
+            {
+                largest[0] = Math.Max(largest[0], Math.Abs(r.OffsetX));
+                largest[1] = Math.Max(largest[1], Math.Abs(r.OffsetY));
+                largest[2] = Math.Max(largest[2], Math.Abs(r.OffsetZ));
+            }
+            return largest;
+        }
+
+        /// <summary>X of look <paramref name="index"/> in the row of looks, centred on 0, <paramref name="spacing"/> apart.</summary>
+        public static float RecipeX(int index, int count, float spacing) => (index - (count - 1) / 2f) * spacing;
+
+        /// <summary>
+        /// A crowd of <paramref name="columns"/> x <paramref name="rows"/> on a jittered grid centred on
+        /// the origin (z from 0 backwards), each turned and sized at random; the same seed gives the same crowd.
+        /// </summary>
+        public static List<CrowdSpot> Crowd(int columns, int rows, float spacing, int seed)
+        {
+            if (columns < 1 || rows < 1) throw new ArgumentOutOfRangeException(nameof(columns), "a crowd needs at least one column and one row");
+            if (!(spacing > 0)) throw new ArgumentOutOfRangeException(nameof(spacing), "spacing must be positive");
+            var random = new Random(seed);
+            var spots = new List<CrowdSpot>(columns * rows);
+            for (var row = 0; row < rows; row++)
+                for (var column = 0; column < columns; column++)
+                    spots.Add(new CrowdSpot
+                    {
+                        // Jitter stays within a quarter of the spacing, so neighbours never come closer than half of it.
+                        X = (column - (columns - 1) / 2f + Jitter(random)) * spacing,
+                        Z = -(row + Jitter(random)) * spacing,
+                        YawDegrees = (float)(random.NextDouble() * 360),
+                        Scale = (float)(0.85 + random.NextDouble() * 0.3)
+                    });
+            return spots;
+        }
+
+        static float Jitter(Random random) => (float)(random.NextDouble() - 0.5) * 0.5f;
+    }
+}
