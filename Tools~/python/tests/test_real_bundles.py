@@ -2,8 +2,9 @@
 
 The real assets (``<repo>/../shared/testdata``) are written out as OBJ frames,
 baked by the offline C# command (``<repo>/.build/bin/gpuanim-bake``, or the
-path in ``GPUANIM_BAKE``) in every precision and layout, and checked. Skips
-when the command or the data is absent.
+path in ``GPUANIM_BAKE``) in every precision and layout, and checked; the docs'
+measured precision tables are compared with the same bundles. Skips when the
+command or the data is absent.
 """
 
 import json
@@ -18,6 +19,8 @@ import pytest
 from PIL import Image
 
 from gpuanim.check import check_bundle
+from gpuanim.precision import (LIFE_SIZE_KIND, PRECISION_KIND, block_problems, expected_rows,
+                               find_blocks, measure)
 from gpuanim.reference import _plain_obj_vertices, _trimesh_vertices, load_reference
 from gpuanim.testdata import load_clips, write_frames, write_job
 
@@ -28,6 +31,8 @@ ASSETS = ["Fox", "RiggedFigure", "greenman", "SimpleSkin", "AnimatedMorphCube"]
 PRECISIONS = ["rgb24", "rgb24-axis", "rgb24x2", "half"]
 LAYOUTS = ["per-clip", "atlas"]
 INSTALLED = Path(sys.executable).parent / "gpuanim-check"
+DOCS = REPO_ROOT / "Documentation~"
+MANUAL_PRECISION = DOCS / "precision.md"  # and any translation's precision.md
 
 # Reference OBJs hold the input text byte for byte and it is float32-exact, so
 # they equal the npz positions up to float32 parsing, far below this (relative).
@@ -225,3 +230,31 @@ def test_broken_real_bundle_gets_its_diagnosis(baker, tmp_path, cause):
     assert not clip.passed
     assert [(d.cause, d.explained) for d in clip.diagnoses][:1] == [(cause, True)], \
         [d.sentence() for d in clip.diagnoses]
+
+
+@pytest.fixture(scope="session")
+def measured_rows(baker):
+    """Kind -> rows of the docs' measured tables, from every asset in every precision, atlas."""
+    figures = [measure(check_bundle(baker.bake(asset, p, "atlas")))
+               for asset in ASSETS for p in PRECISIONS]
+    return expected_rows(figures)
+
+
+def test_docs_precision_tables_match_a_fresh_measurement(measured_rows):
+    # Every marked table in README.md and the manual (translations included) holds the
+    # formatter's rows. A precision.md holds every row; elsewhere (README: Fox) a block
+    # holds every row of each asset it names. Headers may be translated and are not read.
+    # Regenerate the rows: .venv/bin/python "Tools~/Bench/bench_precision.py"
+    files = sorted(DOCS.rglob("*.md")) + [REPO_ROOT / "README.md"]
+    blocks, problems = {}, []
+    for path in files:
+        found = find_blocks(path.read_text(encoding="utf-8"), path.relative_to(REPO_ROOT))
+        blocks[path] = found
+        for block in found:
+            problems += block_problems(block, measured_rows.get(block.kind, []),
+                                       complete=path.name == MANUAL_PRECISION.name)
+    assert problems == [], "\n".join(problems)
+    assert PRECISION_KIND in [b.kind for b in blocks.get(MANUAL_PRECISION, [])], \
+        f"{MANUAL_PRECISION.relative_to(REPO_ROOT)} holds no measured:precision block"
+    assert any(b.kind == LIFE_SIZE_KIND for found in blocks.values() for b in found), \
+        "no file holds a measured:fox-life-size block"
