@@ -226,7 +226,8 @@ namespace GPUAnimBaker.Samples.Demo
                 member.GetComponent<GPUAnimPlayer>().RandomStartOffset = (float)DemoCreature.ClipLength;
             }
 
-            // The six looks in a row in front of the crowd, in the seed's order from left to right.
+            // The six looks in a row in front of the crowd. The camera looks down -z, so +x is on the
+            // screen's left and look 1 (at -x) on its right: numbered right to left, as in the seed's picture.
             var lookRoot = new GameObject("Afterimage looks").transform;
             var recipes = DemoLayout.Recipes();
             for (var i = 0; i < recipes.Length; i++)

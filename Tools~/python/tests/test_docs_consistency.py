@@ -130,3 +130,30 @@ def test_sample_recipes_parse():
 def test_recipe_table_matches_the_sample(page):
     assert page.is_file(), f"{page.relative_to(ROOT)} is missing"
     assert doc_recipes(page) == sample_recipes()
+
+
+CJK_CHAR = re.compile(r"[\u3400-\u9fff]")
+
+
+def cjk_line_breaks(text: str):
+    """Line numbers where a paragraph breaks between two Chinese characters: Markdown renders
+    that soft break as a space, which Chinese text must not have."""
+    found, in_code = [], False
+    lines = text.split("\n")
+    for number, (line, nxt) in enumerate(zip(lines, lines[1:]), 1):
+        if line.startswith("```"):
+            in_code = not in_code
+        if in_code or not line.strip() or not nxt.strip():
+            continue
+        if CJK_CHAR.match(line.rstrip()[-1]) and CJK_CHAR.match(nxt.strip()[0]):
+            found.append(number)
+    return found
+
+
+@pytest.mark.parametrize("path", sorted((MANUAL / "zh-CN").glob("*.md")), ids=lambda p: p.name)
+def test_chinese_paragraphs_do_not_break_between_characters(path):
+    assert cjk_line_breaks(path.read_text(encoding="utf-8")) == []
+
+
+def test_a_break_between_chinese_characters_is_found():
+    assert cjk_line_breaks("第一行的\n文字\n\n```\n代码\n块\n```\nEnglish\n文字") == [1]
