@@ -223,7 +223,9 @@ namespace GPUAnimBaker.Samples.Demo
                 member.transform.localPosition = new Vector3(spot.X, 0f, spot.Z - 1.5f);
                 member.transform.localRotation = Quaternion.Euler(0f, spot.YawDegrees, 0f);
                 member.transform.localScale = crowdPrefab.transform.localScale * spot.Scale;
-                member.GetComponent<GPUAnimPlayer>().RandomStartOffset = (float)DemoCreature.ClipLength;
+                var player = member.GetComponent<GPUAnimPlayer>();
+                player.RandomStartOffset = (float)DemoCreature.ClipLength;
+                Keep(member.transform, player);
             }
 
             // The six looks in a row in front of the crowd. The camera looks down -z, so +x is on the
@@ -236,7 +238,9 @@ namespace GPUAnimBaker.Samples.Demo
                 look.name = recipes[i].Name;
                 look.transform.SetParent(lookRoot, false);
                 look.transform.localPosition = new Vector3(DemoLayout.RecipeX(i, recipes.Length, 1.6f), 0f, 2.5f);
-                look.GetComponent<MeshRenderer>().sharedMaterial = looks[i];
+                var renderer = look.GetComponent<MeshRenderer>();
+                renderer.sharedMaterial = looks[i];
+                Keep(look, look.transform, renderer);
             }
 
             var camera = Camera.main;
@@ -248,6 +252,12 @@ namespace GPUAnimBaker.Samples.Demo
             EditorSceneManager.SaveScene(scene, ScenePath);
             Selection.activeObject = AssetDatabase.LoadAssetAtPath<SceneAsset>(ScenePath);
             Debug.Log("GPU Anim Baker demo: built " + ScenePath + "; press Play to see the crowd's random start offsets and the looks' fades.");
+        }
+
+        /// <summary>Records script changes to prefab instances as overrides, so the saved scene keeps them.</summary>
+        static void Keep(params UnityEngine.Object[] changed)
+        {
+            foreach (var target in changed) PrefabUtility.RecordPrefabInstancePropertyModifications(target);
         }
 
         /// <summary>The asset of type T at path, null if there is none; throws if the path holds something else, so nothing of the user's is replaced.</summary>
