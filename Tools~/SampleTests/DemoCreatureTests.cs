@@ -296,3 +296,63 @@ namespace GPUAnimBaker.Samples.Demo.Tests
         }
     }
 }
+
+namespace GPUAnimBaker.Samples.Demo.Tests
+{
+    [TestFixture]
+    public class DemoAssetsTests
+    {
+        static string[] AllPaths()
+        {
+            var paths = new List<string> { DemoAssets.Mesh, DemoAssets.Clip, DemoAssets.Scene };
+            foreach (var name in new[] { "Creature", "CreatureTrail" })
+            {
+                paths.Add(DemoAssets.SourcePrefab(name));
+                paths.Add(DemoAssets.SourceMaterial(name));
+            }
+            var recipes = DemoLayout.Recipes();
+            for (var i = 0; i < recipes.Length; i++) paths.Add(DemoAssets.LookMaterial(i, recipes[i]));
+            return paths.ToArray();
+        }
+
+        [Test]
+        public void EveryAssetHasItsOwnPathInTheDemoFolder()
+        {
+            var paths = AllPaths();
+            Assert.AreEqual(paths.Length, paths.Distinct().Count());
+            foreach (var path in paths)
+            {
+                StringAssert.StartsWith(DemoAssets.Folder + "/", path);
+                Assert.IsFalse(path.Substring(DemoAssets.Folder.Length + 1).Contains("/"), path);
+            }
+            // The bakes write into folders named after the source prefabs: no demo asset is inside one.
+            Assert.That(paths, Has.None.StartsWith(DemoAssets.Folder + "/Creature/"));
+            Assert.That(paths, Has.None.StartsWith(DemoAssets.Folder + "/CreatureTrail/"));
+        }
+
+        [Test]
+        public void TheClipIsNamedAfterItsFile()
+        {
+            // Unity 6 warns when a main asset's name differs from its file, and its fix renames the clip.
+            Assert.AreEqual(DemoCreature.ClipName, DemoAssets.NameOf(DemoAssets.Clip));
+            Assert.AreEqual("Creature_Mesh", DemoAssets.NameOf(DemoAssets.Mesh));
+            Assert.AreEqual("CreatureTrail_Look3_TrailSkip", DemoAssets.NameOf(DemoAssets.LookMaterial(2, DemoLayout.Recipes()[2])));
+            Assert.AreEqual("a.b", DemoAssets.NameOf("Assets/x/a.b.mat"));
+        }
+
+        [Test]
+        public void TheDemoWritesOnlyOverItsOwnAssets()
+        {
+            var mine = new[] { "Other", DemoAssets.Label };
+            Assert.IsNull(DemoAssets.Refusal(DemoAssets.Mesh, null, "Mesh", null), "nothing there");
+            Assert.IsNull(DemoAssets.Refusal(DemoAssets.Mesh, "Mesh", "Mesh", mine), "the demo's own mesh");
+            var otherType = DemoAssets.Refusal(DemoAssets.Mesh, "Texture2D", "Mesh", mine);
+            StringAssert.Contains(DemoAssets.Mesh, otherType);
+            StringAssert.Contains("holds a Texture2D", otherType);
+            var unlabeled = DemoAssets.Refusal(DemoAssets.Clip, "AnimationClip", "AnimationClip", new[] { "Other" });
+            StringAssert.Contains("did not make", unlabeled);
+            StringAssert.Contains("move or rename it", unlabeled);
+            Assert.IsNotNull(DemoAssets.Refusal(DemoAssets.Clip, "AnimationClip", "AnimationClip", null));
+        }
+    }
+}

@@ -88,3 +88,58 @@ namespace GPUAnimBaker.Samples.Demo
         static float Jitter(Random random) => (float)(random.NextDouble() - 0.5) * 0.5f;
     }
 }
+
+namespace GPUAnimBaker.Samples.Demo
+{
+    /// <summary>
+    /// Where the demo keeps what it makes, and when it may write over an asset already there:
+    /// only over one of the expected type that carries the demo's label, so it never replaces an
+    /// asset of the user's. Each asset is named after its file, as Unity expects of a main asset.
+    /// </summary>
+    public static class DemoAssets
+    {
+        public const string Folder = "Assets/GPUAnimBakerDemo";
+
+        /// <summary>Asset label the demo puts on everything it makes.</summary>
+        public const string Label = "GPUAnimBakerDemo";
+
+        public static string Mesh => Folder + "/Creature_Mesh.asset";
+
+        /// <summary>The clip's file is named after the clip, so the clip's name (the bake's clip name) matches its file.</summary>
+        public static string Clip => Folder + "/" + DemoCreature.ClipName + ".anim";
+
+        public static string Scene => Folder + "/GPUAnimBakerDemo.unity";
+
+        /// <summary>The skinned source prefab of one bake ("Creature", "CreatureTrail").</summary>
+        public static string SourcePrefab(string name) => Folder + "/" + name + ".prefab";
+
+        public static string SourceMaterial(string name) => Folder + "/" + name + "_Source.mat";
+
+        /// <summary>The material of look <paramref name="index"/> (0-based) of <see cref="DemoLayout.Recipes"/>.</summary>
+        public static string LookMaterial(int index, AfterimageRecipe recipe) =>
+            Folder + "/CreatureTrail_Look" + (index + 1) + "_" + recipe.DisplayMode + ".mat";
+
+        /// <summary>The name an asset at <paramref name="path"/> must have: its file name without the extension.</summary>
+        public static string NameOf(string path)
+        {
+            var file = path.Substring(path.LastIndexOf('/') + 1);
+            var dot = file.LastIndexOf('.');
+            return dot > 0 ? file.Substring(0, dot) : file;
+        }
+
+        /// <summary>
+        /// Why the demo may not write its <paramref name="expectedType"/> at <paramref name="path"/>,
+        /// where an asset of <paramref name="existingType"/> with <paramref name="labels"/> is (null
+        /// type: nothing is there); null when it may.
+        /// </summary>
+        public static string Refusal(string path, string existingType, string expectedType, string[] labels)
+        {
+            if (existingType == null) return null;
+            if (existingType != expectedType)
+                return $"{path} holds a {existingType} where the demo keeps its {expectedType}; move or rename it and build the demo again";
+            if (labels == null || Array.IndexOf(labels, Label) < 0)
+                return $"{path} is a {existingType} the demo did not make (it has no '{Label}' label); move or rename it and build the demo again";
+            return null;
+        }
+    }
+}

@@ -5,6 +5,7 @@ using UnityEditor;
 using UnityEditor.SceneManagement;
 using UnityEngine;
 using UnityEngine.Rendering;
+using Object = UnityEngine.Object;
 
 namespace GPUAnimBaker.Samples.Demo
 {
@@ -12,23 +13,25 @@ namespace GPUAnimBaker.Samples.Demo
     /// Tools > GPU Anim Baker > Samples > Build Demo Scene: makes the demo creature (a skinned mesh
     /// with bones and a Legacy clip, built in code by <see cref="DemoCreature"/>), bakes it twice (a
     /// crowd prefab, and one with afterimage copies) and builds a scene with an instanced crowd and
-    /// the six afterimage looks side by side. Everything goes into Assets/GPUAnimBakerDemo; running
-    /// it again updates those assets in place.
+    /// the six afterimage looks side by side. Everything goes into <see cref="DemoAssets.Folder"/>;
+    /// running it again updates the demo's own assets there in place and refuses to write over
+    /// anything else (<see cref="DemoAssets.Refusal"/>).
     /// </summary>
     public static class DemoSceneBuilder
     {
         public const string MenuPath = "Tools/GPU Anim Baker/Samples/Build Demo Scene";
-        public const string Folder = "Assets/GPUAnimBakerDemo";
-        public const string ScenePath = Folder + "/GPUAnimBakerDemo.unity";
         const string Title = "GPU Anim Baker demo";
 
         [MenuItem(MenuPath)]
         static void BuildFromMenu()
         {
-            if (!EditorSceneManager.SaveCurrentModifiedScenesIfUserWantsTo()) return;
+            var replace = SceneAsset() == null || EditorUtility.DisplayDialog(Title,
+                DemoAssets.Scene + " exists. Replace it with a new demo scene? Either way the demo's assets are rebuilt and re-baked.",
+                "Replace", "Keep it");
+            if (replace && !EditorSceneManager.SaveCurrentModifiedScenesIfUserWantsTo()) return;
             try
             {
-                Build();
+                Build(replace);
             }
             catch (BakeException e)
             {
@@ -41,13 +44,44 @@ namespace GPUAnimBaker.Samples.Demo
             }
         }
 
-        /// <summary>Makes, bakes and lays out everything; returns the saved scene's path.</summary>
-        public static string Build()
+        /// <summary>
+        /// For Unity -batchmode -executeMethod GPUAnimBaker.Samples.Demo.DemoSceneBuilder.BuildFromCommandLine:
+        /// builds everything, replacing the scene; exits with 1, after logging why, when it cannot.
+        /// </summary>
+        public static void BuildFromCommandLine()
         {
-            if (!AssetDatabase.IsValidFolder(Folder)) AssetDatabase.CreateFolder("Assets", "GPUAnimBakerDemo");
+            try
+            {
+                Build(true);
+            }
+            catch (Exception e) when (e is BakeException || e is OperationCanceledException)
+            {
+                Debug.LogError("GPU Anim Baker demo: " + (e is BakeException bake ? bake.OneLine : e.Message));
+                EditorApplication.Exit(1);
+            }
+        }
+
+        [MenuItem(MenuPath, true)]
+        static bool CanBuild() => !EditorApplication.isPlayingOrWillChangePlaymode && !EditorApplication.isCompiling;
+
+        /// <summary>
+        /// Makes, bakes and, with <paramref name="replaceScene"/> (or when there is none), builds and saves
+        /// the demo scene, which then is the open scene. Returns the scene's path, or null when the
+        /// existing scene was kept. For -batchmode -executeMethod, call it with true. Throws
+        /// <see cref="BakeException"/> naming the asset and the fix.
+        /// </summary>
+        public static string Build(bool replaceScene)
+        {
+            if (EditorApplication.isPlayingOrWillChangePlaymode)
+                throw new BakeException(DemoAssets.Folder, "the demo is built in edit mode; leave Play mode and run it again");
+            var buildScene = replaceScene || SceneAsset() == null;
+            // The scene first, so the temporary objects of the build live in it, not in the user's scene.
+            var scene = buildScene ? EditorSceneManager.NewScene(NewSceneSetup.DefaultGameObjects, NewSceneMode.Single) : default(UnityEngine.SceneManagement.Scene);
+            RequireFolder();
+
             var creature = new DemoCreature();
-            var mesh = SaveMesh(creature, Folder + "/Creature_Mesh.asset");
-            var clip = SaveClip(creature, Folder + "/Creature_" + DemoCreature.ClipName + ".anim");
+            var mesh = SaveMesh(creature);
+            var clip = SaveClip(creature);
             var crowdSource = SaveSource(creature, "Creature", mesh, clip, new Color(1f, 0.55f, 0.2f));
             var trailSource = SaveSource(creature, "CreatureTrail", mesh, clip, new Color(0.35f, 0.8f, 1f));
             AssetDatabase.SaveAssets();
@@ -60,17 +94,59 @@ namespace GPUAnimBaker.Samples.Demo
             });
             var looks = SaveLookMaterials(trail);
             AssetDatabase.SaveAssets();
-            BuildScene(crowd, trail, looks);
-            return ScenePath;
+            if (!buildScene)
+            {
+                Debug.Log("GPU Anim Baker demo: rebuilt and re-baked the demo's assets; kept " + DemoAssets.Scene);
+                return null;
+            }
+            FillScene(crowd, trail, looks);
+            if (!EditorSceneManager.SaveScene(scene, DemoAssets.Scene))
+                throw new BakeException(DemoAssets.Scene, "Unity could not save the demo scene; check that the file is writable and build the demo again");
+            Selection.activeObject = SceneAsset();
+            Debug.Log("GPU Anim Baker demo: built " + DemoAssets.Scene + "; press Play to see the crowd's random start offsets and fades.");
+            return DemoAssets.Scene;
         }
 
-        static Mesh SaveMesh(DemoCreature creature, string path)
+        static SceneAsset SceneAsset() => AssetDatabase.LoadAssetAtPath<SceneAsset>(DemoAssets.Scene);
+
+        static void RequireFolder()
         {
+            if (AssetDatabase.IsValidFolder(DemoAssets.Folder)) return;
+            if (AssetDatabase.LoadAssetAtPath<Object>(DemoAssets.Folder) != null || System.IO.File.Exists(DemoAssets.Folder))
+                throw new BakeException(DemoAssets.Folder, "is a file, and the demo needs a folder there; move or rename it and build the demo again");
+            var parent = DemoAssets.Folder.Substring(0, DemoAssets.Folder.LastIndexOf('/'));
+            AssetDatabase.CreateFolder(parent, DemoAssets.NameOf(DemoAssets.Folder));
+            if (!AssetDatabase.IsValidFolder(DemoAssets.Folder))
+                throw new BakeException(DemoAssets.Folder, "Unity could not create the demo's folder; check that Assets/ is writable");
+        }
+
+        /// <summary>The demo's asset of type T at path, or null if there is none; throws if the path holds anything else.</summary>
+        static T Existing<T>(string path) where T : Object
+        {
+            var existing = AssetDatabase.LoadAssetAtPath<Object>(path);
+            var refusal = DemoAssets.Refusal(path, existing == null ? null : existing.GetType().Name, typeof(T).Name,
+                existing == null ? null : AssetDatabase.GetLabels(existing));
+            if (refusal != null) throw new BakeException(path, refusal.Substring(path.Length + 1));
+            return existing as T;
+        }
+
+        /// <summary>Creates a new asset, named after its file and labelled as the demo's.</summary>
+        static void Create(Object asset, string path)
+        {
+            asset.name = DemoAssets.NameOf(path);
+            AssetDatabase.CreateAsset(asset, path);
+            Label(asset);
+        }
+
+        static void Label(Object asset) => AssetDatabase.SetLabels(asset, new[] { DemoAssets.Label });
+
+        static Mesh SaveMesh(DemoCreature creature)
+        {
+            var path = DemoAssets.Mesh;
             var mesh = Existing<Mesh>(path);
             var fresh = mesh == null;
             if (fresh) mesh = new Mesh();
             mesh.Clear();
-            mesh.name = "Creature_Mesh";
             var vertices = new List<Vector3>();
             var normals = new List<Vector3>();
             var uvs = new List<Vector2>();
@@ -99,19 +175,19 @@ namespace GPUAnimBaker.Samples.Demo
                 bindposes[b] = Matrix4x4.Translate(new Vector3((float)-origin[0], (float)-origin[1], (float)-origin[2]));
             }
             mesh.bindposes = bindposes;
-            if (fresh) AssetDatabase.CreateAsset(mesh, path);
+            if (fresh) Create(mesh, path);
             else EditorUtility.SetDirty(mesh);
             return mesh;
         }
 
-        static AnimationClip SaveClip(DemoCreature creature, string path)
+        static AnimationClip SaveClip(DemoCreature creature)
         {
+            var path = DemoAssets.Clip;
             var clip = Existing<AnimationClip>(path);
             var fresh = clip == null;
             if (fresh) clip = new AnimationClip();
             clip.ClearCurves();
-            clip.name = DemoCreature.ClipName;
-            clip.legacy = true;
+            clip.legacy = true; // before SetCurve: a Legacy clip takes Transform curves by property name
             clip.frameRate = DemoCreature.FrameRate;
             clip.wrapMode = WrapMode.Loop;
             foreach (var curve in creature.Curves())
@@ -122,26 +198,27 @@ namespace GPUAnimBaker.Samples.Demo
                 clip.SetCurve(curve.Path, typeof(Transform), curve.Property, new AnimationCurve(keys));
             }
             clip.EnsureQuaternionContinuity();
-            if (fresh) AssetDatabase.CreateAsset(clip, path);
+            if (fresh) Create(clip, path); // named after its file: DemoCreature.ClipName
             else EditorUtility.SetDirty(clip);
             return clip;
         }
 
-        /// <summary>Saves the skinned source prefab the bake reads: an Animation with the clip, the skinned body and the bone chain.</summary>
+        /// <summary>Saves the skinned source prefab a bake reads: an Animation with the clip, the skinned body and the bone chain.</summary>
         static string SaveSource(DemoCreature creature, string name, Mesh mesh, AnimationClip clip, Color color)
         {
-            var materialPath = Folder + "/" + name + "_Source.mat";
+            var materialPath = DemoAssets.SourceMaterial(name);
             var material = Existing<Material>(materialPath);
-            if (material == null)
-            {
-                material = new Material(SourceShader());
-                AssetDatabase.CreateAsset(material, materialPath);
-            }
+            var shader = SourceShader();
+            var fresh = material == null;
+            if (fresh) material = new Material(shader);
+            else if (material.shader != shader) material.shader = shader; // the project's pipeline may have changed
             foreach (var property in new[] { "_Color", "_BaseColor" })
                 if (material.HasProperty(property)) material.SetColor(property, color);
+            if (fresh) Create(material, materialPath);
+            else EditorUtility.SetDirty(material);
 
-            var path = Folder + "/" + name + ".prefab";
-            Existing<GameObject>(path);
+            var path = DemoAssets.SourcePrefab(name);
+            var freshPrefab = Existing<GameObject>(path) == null;
             var root = new GameObject(name);
             try
             {
@@ -159,15 +236,18 @@ namespace GPUAnimBaker.Samples.Demo
                 skin.sharedMesh = mesh;
                 skin.bones = bones;
                 skin.rootBone = bones[0];
+                skin.quality = SkinQuality.Bone2; // whatever the quality level says: every vertex blends two bones
                 skin.sharedMaterial = material;
                 var animation = root.AddComponent<Animation>();
                 animation.AddClip(clip, clip.name);
                 animation.clip = clip;
-                PrefabUtility.SaveAsPrefabAsset(root, path);
+                var prefab = PrefabUtility.SaveAsPrefabAsset(root, path);
+                if (prefab == null) throw new BakeException(path, "Unity could not save the demo's source prefab; check that the file is writable");
+                if (freshPrefab) Label(prefab);
             }
             finally
             {
-                UnityEngine.Object.DestroyImmediate(root);
+                Object.DestroyImmediate(root);
             }
             return path;
         }
@@ -182,13 +262,10 @@ namespace GPUAnimBaker.Samples.Demo
             for (var i = 0; i < recipes.Length; i++)
             {
                 var r = recipes[i];
-                var path = Folder + "/CreatureTrail_Look" + (i + 1) + "_" + r.DisplayMode + ".mat";
+                var path = DemoAssets.LookMaterial(i, r);
                 var material = Existing<Material>(path);
-                if (material == null)
-                {
-                    material = new Material(baked);
-                    AssetDatabase.CreateAsset(material, path);
-                }
+                var fresh = material == null;
+                if (fresh) material = new Material(baked);
                 else
                 {
                     material.shader = baked.shader;
@@ -196,18 +273,15 @@ namespace GPUAnimBaker.Samples.Demo
                 }
                 GPUAnimMaterials.ApplySettings(material, new MaterialSettings { DisplayMode = r.DisplayMode, BlendMode = r.BlendMode, Precision = data.Precision });
                 GPUAnimMaterials.SetAfterimageSteps(material, r.FadeStep, r.AnimStep, new Vector3(r.OffsetX, r.OffsetY, r.OffsetZ));
-                EditorUtility.SetDirty(material);
+                if (fresh) Create(material, path);
+                else EditorUtility.SetDirty(material);
                 looks[i] = material;
             }
             return looks;
         }
 
-        static void BuildScene(GameObject crowdPrefab, GameObject trailPrefab, Material[] looks)
+        static void FillScene(GameObject crowdPrefab, GameObject trailPrefab, Material[] looks)
         {
-            if (AssetDatabase.LoadAssetAtPath<SceneAsset>(ScenePath) != null &&
-                !EditorUtility.DisplayDialog(Title, ScenePath + " exists. Replace it with a new demo scene? (The baked assets are already updated.)", "Replace", "Keep it"))
-                return;
-            var scene = EditorSceneManager.NewScene(NewSceneSetup.DefaultGameObjects, NewSceneMode.Single);
             var ground = GameObject.CreatePrimitive(PrimitiveType.Plane);
             ground.name = "Ground";
             ground.transform.position = new Vector3(0f, 0f, -3f);
@@ -249,26 +323,12 @@ namespace GPUAnimBaker.Samples.Demo
                 camera.transform.position = new Vector3(0f, 3.2f, 9f);
                 camera.transform.LookAt(new Vector3(0f, 0.8f, -1f));
             }
-            EditorSceneManager.SaveScene(scene, ScenePath);
-            Selection.activeObject = AssetDatabase.LoadAssetAtPath<SceneAsset>(ScenePath);
-            Debug.Log("GPU Anim Baker demo: built " + ScenePath + "; press Play to see the crowd's random start offsets and the looks' fades.");
         }
 
         /// <summary>Records script changes to prefab instances as overrides, so the saved scene keeps them.</summary>
-        static void Keep(params UnityEngine.Object[] changed)
+        static void Keep(params Object[] changed)
         {
             foreach (var target in changed) PrefabUtility.RecordPrefabInstancePropertyModifications(target);
-        }
-
-        /// <summary>The asset of type T at path, null if there is none; throws if the path holds something else, so nothing of the user's is replaced.</summary>
-        static T Existing<T>(string path) where T : UnityEngine.Object
-        {
-            var existing = AssetDatabase.LoadAssetAtPath<UnityEngine.Object>(path);
-            if (existing == null) return null;
-            var typed = existing as T;
-            if (typed == null)
-                throw new BakeException(path, $"holds a {existing.GetType().Name} where the demo keeps its {typeof(T).Name}; move or rename it and build the demo again");
-            return typed;
         }
 
         /// <summary>A lit shader for the skinned source (only seen if you open its prefab): the pipeline's default, or Standard.</summary>
@@ -277,7 +337,7 @@ namespace GPUAnimBaker.Samples.Demo
             var pipeline = GraphicsSettings.currentRenderPipeline;
             var shader = pipeline != null ? pipeline.defaultShader : Shader.Find("Standard");
             if (shader == null)
-                throw new BakeException(Folder, "found no default shader for the demo's source material; set a render pipeline asset or include the Standard shader");
+                throw new BakeException(DemoAssets.Folder, "found no default shader for the demo's source material; set a render pipeline asset or include the Standard shader");
             return shader;
         }
     }
