@@ -28,7 +28,6 @@ namespace GPUAnimBaker.Samples.Demo
             var replace = SceneAsset() == null || EditorUtility.DisplayDialog(Title,
                 DemoAssets.Scene + " exists. Replace it with a new demo scene? Either way the demo's assets are rebuilt and re-baked.",
                 "Replace", "Keep it");
-            if (replace && !EditorSceneManager.SaveCurrentModifiedScenesIfUserWantsTo()) return;
             try
             {
                 Build(replace);
@@ -75,6 +74,9 @@ namespace GPUAnimBaker.Samples.Demo
             if (EditorApplication.isPlayingOrWillChangePlaymode)
                 throw new BakeException(DemoAssets.Folder, "the demo is built in edit mode; leave Play mode and run it again");
             var buildScene = replaceScene || SceneAsset() == null;
+            // A new scene replaces the open ones: offer to save their changes first.
+            if (buildScene && !EditorSceneManager.SaveCurrentModifiedScenesIfUserWantsTo())
+                throw new OperationCanceledException("the demo was not built: the open scenes have unsaved changes; nothing was written");
             // The scene first, so the temporary objects of the build live in it, not in the user's scene.
             var scene = buildScene ? EditorSceneManager.NewScene(NewSceneSetup.DefaultGameObjects, NewSceneMode.Single) : default(UnityEngine.SceneManagement.Scene);
             RequireFolder();
