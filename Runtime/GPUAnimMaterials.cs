@@ -70,8 +70,7 @@ namespace GPUAnimBaker
             material.SetFloat(GPUAnimPropertyIds.AnimLength, row.Length);
             material.SetFloat(GPUAnimPropertyIds.CopyCount, data.Copies);
             // Keep what an artist chose on a re-baked material; a new one gets a consistent set.
-            var settings = MaterialSetup.IsConsistent(material.shaderKeywords) ? ReadSettings(material) : new MaterialSettings();
-            if (!MaterialSetup.IsConsistent(material.shaderKeywords) && data.Copies > 1) settings.DisplayMode = AnimDisplayMode.Trail;
+            var settings = MaterialSetup.IsConsistent(material.shaderKeywords) ? ReadSettings(material) : MaterialSetup.DefaultsFor(data.Copies, data.Precision);
             settings.Precision = data.Precision;
             ApplySettings(material, settings);
         }

@@ -57,6 +57,18 @@ namespace GPUAnimBaker
         public static bool HasCopies(AnimDisplayMode mode) => mode != AnimDisplayMode.Normal;
 
         /// <summary>Whether the offset step moves the copies.</summary>
+        /// <summary>
+        /// The settings a new baked material starts with: the normal pose, opaque; or, for a mesh
+        /// baked with afterimage copies, a continuous trail, alpha blended so the copies fade (in
+        /// Opaque a copy is drawn solid or dropped at the cut-off).
+        /// </summary>
+        public static MaterialSettings DefaultsFor(int copies, Precision precision) => new MaterialSettings
+        {
+            DisplayMode = copies > 1 ? AnimDisplayMode.Trail : AnimDisplayMode.Normal,
+            BlendMode = copies > 1 ? AnimBlendMode.AlphaBlend : AnimBlendMode.Opaque,
+            Precision = precision
+        };
+
         public static bool Drifts(AnimDisplayMode mode) => mode == AnimDisplayMode.TrailDrift || mode == AnimDisplayMode.TrailSkipDrift;
 
         public static MaterialState Apply(MaterialSettings settings)

@@ -7,6 +7,19 @@ namespace GPUAnimBaker.Tests
     public class MaterialSetupTests
     {
         [Test]
+        public void DefaultsFor_ABakedTrailFadesAndAPlainMeshIsOpaque()
+        {
+            var plain = MaterialSetup.DefaultsFor(1, Precision.Rgb24Axis);
+            Assert.AreEqual(AnimDisplayMode.Normal, plain.DisplayMode);
+            Assert.AreEqual(AnimBlendMode.Opaque, plain.BlendMode);
+            Assert.AreEqual(Precision.Rgb24Axis, plain.Precision);
+            var trail = MaterialSetup.DefaultsFor(4, Precision.Rgb24);
+            Assert.AreEqual(AnimDisplayMode.Trail, trail.DisplayMode);
+            Assert.AreEqual(AnimBlendMode.AlphaBlend, trail.BlendMode, "in Opaque the copies would be solid or cut, never faded");
+            Assert.AreEqual(3000, MaterialSetup.Apply(trail).RenderQueue);
+        }
+
+        [Test]
         public void Apply_EnablesExactlyOneKeywordPerGroup()
         {
             var state = MaterialSetup.Apply(new MaterialSettings

@@ -237,16 +237,21 @@ namespace GPUAnimBaker.Samples.Demo.Tests
         }
 
         [Test]
-        public void TrailOffsetCoversEveryDrift()
+        public void TrailOffsetCoversEveryDriftInItsDirection()
         {
+            // MeshBuilder grows the bounds by k x offset for copy k, in the offset's direction only:
+            // every look's drift must point the same way as the trail offset and be no longer.
             var offset = DemoLayout.TrailOffset();
             foreach (var r in DemoLayout.Recipes())
             {
-                Assert.That(Math.Abs(r.OffsetX), Is.LessThanOrEqualTo(offset[0]));
-                Assert.That(Math.Abs(r.OffsetY), Is.LessThanOrEqualTo(offset[1]));
-                Assert.That(Math.Abs(r.OffsetZ), Is.LessThanOrEqualTo(offset[2]));
+                var drift = new[] { r.OffsetX, r.OffsetY, r.OffsetZ };
+                for (var axis = 0; axis < 3; axis++)
+                {
+                    Assert.That(drift[axis] * offset[axis], Is.GreaterThanOrEqualTo(0f), r.Name + ": drifts against the trail offset");
+                    Assert.That(Math.Abs(drift[axis]), Is.LessThanOrEqualTo(Math.Abs(offset[axis])), r.Name);
+                }
             }
-            Assert.AreEqual(0.3f, offset[0]);
+            Assert.AreEqual(new[] { -0.3f, 0f, 0f }, offset);
         }
 
         [Test]

@@ -46,15 +46,23 @@ namespace GPUAnimBaker.Samples.Demo
             new AfterimageRecipe { Name = "6 Frame-skipping trail, drifting", DisplayMode = AnimDisplayMode.TrailSkipDrift, BlendMode = AnimBlendMode.Additive, FadeStep = 0.25f, AnimStep = 0.16f, OffsetX = -0.3f }
         };
 
-        /// <summary>The largest offset one copy may drift from the previous one, per axis: the bake's trail offset, so the mesh bounds hold every look.</summary>
+        /// <summary>
+        /// The bake's trail offset, per axis: the largest offset per copy of any look, sign included,
+        /// because the mesh bounds grow by k x offset for copy k, in that direction only. Throws if two
+        /// looks drift opposite ways along one axis, which one baked mesh's bounds cannot hold.
+        /// </summary>
         public static float[] TrailOffset()
         {
             var largest = new float[3];
             foreach (var r in Recipes())
             {
-                largest[0] = Math.Max(largest[0], Math.Abs(r.OffsetX));
-                largest[1] = Math.Max(largest[1], Math.Abs(r.OffsetY));
-                largest[2] = Math.Max(largest[2], Math.Abs(r.OffsetZ));
+                var offset = new[] { r.OffsetX, r.OffsetY, r.OffsetZ };
+                for (var axis = 0; axis < 3; axis++)
+                {
+                    if (offset[axis] * largest[axis] < 0)
+                        throw new InvalidOperationException($"look '{r.Name}' drifts against another look along axis {"xyz"[axis]}; one baked mesh's bounds hold one direction");
+                    if (Math.Abs(offset[axis]) > Math.Abs(largest[axis])) largest[axis] = offset[axis];
+                }
             }
             return largest;
         }

@@ -73,6 +73,7 @@ namespace GPUAnimBaker.Samples.Demo
         {
             if (EditorApplication.isPlayingOrWillChangePlaymode)
                 throw new BakeException(DemoAssets.Folder, "the demo is built in edit mode; leave Play mode and run it again");
+            Existing<SceneAsset>(DemoAssets.Scene); // refuses a scene the demo did not make
             var buildScene = replaceScene || SceneAsset() == null;
             // A new scene replaces the open ones: offer to save their changes first.
             if (buildScene && !EditorSceneManager.SaveCurrentModifiedScenesIfUserWantsTo())
@@ -104,6 +105,7 @@ namespace GPUAnimBaker.Samples.Demo
             FillScene(crowd, trail, looks);
             if (!EditorSceneManager.SaveScene(scene, DemoAssets.Scene))
                 throw new BakeException(DemoAssets.Scene, "Unity could not save the demo scene; check that the file is writable and build the demo again");
+            Label(SceneAsset());
             Selection.activeObject = SceneAsset();
             Debug.Log("GPU Anim Baker demo: built " + DemoAssets.Scene + "; press Play to see the crowd's random start offsets and fades.");
             return DemoAssets.Scene;
