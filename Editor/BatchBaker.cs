@@ -33,10 +33,9 @@ namespace GPUAnimBaker.Editor
                     try
                     {
                         var index = i;
-                        var outcome = BakeOne(path, maps, mesh, sampleRate, shader, exportRoot, normalize, (info, done) =>
+                        BakeOne(path, maps, mesh, sampleRate, shader, exportRoot, normalize, (info, done) =>
                             EditorUtility.DisplayCancelableProgressBar($"GPU Anim Baker: model {index + 1} of {paths.Count}", path + ": " + info,
                                 (index + done) / paths.Count));
-                        Debug.Log($"GPU Anim Baker: baked {path}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
                     }
                     catch (BakeException e)
                     {
@@ -57,7 +56,7 @@ namespace GPUAnimBaker.Editor
         }
 
         /// <summary>
-        /// Bakes the model or prefab at <paramref name="path"/> with every Legacy clip; throws
+        /// Bakes the model or prefab at <paramref name="path"/> with every Legacy clip and logs what it made; throws
         /// <see cref="BakeException"/> (bad input, nothing written) or OperationCanceledException.
         /// </summary>
         public static BakeOutcome BakeOne(string path, BakeSettings maps, MeshBuildSettings mesh, float sampleRate, Shader shader,
@@ -74,7 +73,9 @@ namespace GPUAnimBaker.Editor
                 Shader = shader,
                 ExportFolder = exportRoot == null ? null : Path.Combine(exportRoot, OutputNames.ModelName(path))
             };
-            return ModelBaker.Bake(job, progress);
+            var outcome = ModelBaker.Bake(job, progress);
+            Debug.Log($"GPU Anim Baker: baked {path}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
+            return outcome;
         }
 
         static string ModelPathOf(string path)

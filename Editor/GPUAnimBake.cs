@@ -22,11 +22,9 @@ namespace GPUAnimBaker.Editor
         {
             try
             {
-                var outcome = BatchBaker.BakeOne(assetPath, maps ?? new BakeSettings(), mesh ?? new MeshBuildSettings(), 0f,
+                return BatchBaker.BakeOne(assetPath, maps ?? new BakeSettings(), mesh ?? new MeshBuildSettings(), 0f,
                     ShaderDefaults.Choose(shader), null, false,
-                    (info, done) => EditorUtility.DisplayCancelableProgressBar("GPU Anim Baker", assetPath + ": " + info, done));
-                Debug.Log($"GPU Anim Baker: baked {assetPath}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
-                return outcome.Prefab;
+                    (info, done) => EditorUtility.DisplayCancelableProgressBar("GPU Anim Baker", assetPath + ": " + info, done)).Prefab;
             }
             finally
             {

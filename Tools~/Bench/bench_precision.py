@@ -40,7 +40,7 @@ from breakers import srgb_map  # noqa: E402
 from gpuanim import precision as p  # noqa: E402
 from gpuanim.check import check_bundle  # noqa: E402
 from gpuanim.rules import sanitize  # noqa: E402
-from gpuanim.testdata import load_clips, write_frames, write_job  # noqa: E402
+from gpuanim.testdata import bake, load_clips, write_frames, write_job  # noqa: E402
 
 
 def bake_all(testdata: Path, work: Path) -> Dict[Tuple[str, str], Path]:
@@ -54,12 +54,10 @@ def bake_all(testdata: Path, work: Path) -> Dict[Tuple[str, str], Path]:
             out = work / "out" / f"{asset}-{precision}"
             if out.exists():
                 shutil.rmtree(out)
-            result = subprocess.run([str(BAKE), str(job), "--out", str(out)],
-                                    capture_output=True, text=True, timeout=300)
-            if result.returncode != 0:
-                raise SystemExit(f"bench_precision: gpuanim-bake failed on {job}:\n"
-                                 f"{result.stderr}")
-            bundles[asset, precision] = out
+            try:
+                bundles[asset, precision] = bake(BAKE, job, out)
+            except RuntimeError as e:
+                raise SystemExit(f"bench_precision: {e}")
     return bundles
 
 

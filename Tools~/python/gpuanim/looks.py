@@ -19,7 +19,7 @@ from PIL import Image, ImageDraw
 
 from . import draw as d
 from .play import Afterimage, Player
-from .testdata import write_job
+from .testdata import bake as run_bake, write_job
 
 # DemoLayout's display modes -> gpuanim-play's display names.
 DISPLAY = {"Normal": "normal", "Trail": "trail", "TrailSkip": "trail-skip", "MotionBlur": "motion-blur",
@@ -58,12 +58,7 @@ def bake_creature(bake: Path, creature: dict, precision: str = "rgb24") -> Path:
     job = write_job(root, creature["name"], [{"name": clip["name"], "length": clip["length"],
                                              "loop": clip["loop"], "frames": clip["frames"]}],
                     precision, "per-clip")
-    out = root / "bundles" / f"{creature['name']}-{precision}"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    result = subprocess.run([str(bake), str(job), "--out", str(out)], capture_output=True, text=True, timeout=300)
-    if result.returncode != 0:
-        raise RuntimeError(f"gpuanim-bake failed on {job}:\n{result.stderr}")
-    return out
+    return run_bake(bake, job, root / "bundles" / f"{creature['name']}-{precision}")
 
 
 def play_looks(bundle: Path, creature: dict, time: float, pipeline: str = "builtin") -> List[Look]:

@@ -12,6 +12,7 @@ Usage::
 """
 import argparse
 import json
+import subprocess
 from pathlib import Path
 from typing import List, Optional
 
@@ -83,6 +84,16 @@ def write_job(root: Path, name: str, entries: List[dict], precision: str = "rgb2
     path.write_text(json.dumps({"name": name, "precision": precision, "layout": layout,
                                 "maxWidth": max_width, "clips": entries}, indent=1))
     return path
+
+
+def bake(tool: Path, job: Path, out: Path) -> Path:
+    """Runs gpuanim-bake (``tool``) on ``job`` into ``out`` (its parent is created) and returns
+    ``out``; raises RuntimeError with the command's error output when it fails."""
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    result = subprocess.run([str(tool), str(job), "--out", str(out)], capture_output=True, text=True, timeout=300)
+    if result.returncode != 0:
+        raise RuntimeError(f"gpuanim-bake failed on {job}:\n{result.stderr}")
+    return Path(out)
 
 
 def main(argv=None) -> int:

@@ -11,6 +11,15 @@ import pytest
 from bundle_factory import make_bundle, random_clips
 
 PACKAGE_ROOT = Path(__file__).resolve().parents[1]
+REPO_ROOT = Path(__file__).resolve().parents[3]  # tests -> python -> Tools~ -> repo
+
+
+def doc_files(root: Path = REPO_ROOT):
+    """The docs the docs tests read: README.md, the manual (every language) and the samples' docs."""
+    files = [root / "README.md"] if (root / "README.md").is_file() else []
+    for folder in ("Documentation~", "Samples~"):
+        files += sorted((root / folder).rglob("*.md"))
+    return files
 
 
 @pytest.fixture

@@ -4,12 +4,16 @@
   points at a file that exists, and an anchor at a heading of that file;
 - every language of the manual has the same pages;
 - the afterimage recipe table of each language holds the settings the demo sample uses
-  (Samples~/Demo/Editor/DemoLayout.cs).
+  (DemoLayout.Recipes, as gpuanim-demo-frames writes them).
 """
 import re
 from pathlib import Path
 
 import pytest
+
+from conftest import doc_files
+from gpuanim.looks import DISPLAY, write_creature
+from gpuanim.play import DISPLAY_KEYWORDS
 
 ROOT = Path(__file__).resolve().parents[3]
 MANUAL = ROOT / "Documentation~"
@@ -17,13 +21,6 @@ TRANSLATIONS = ["zh-CN"]
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)\)")
 HEADING = re.compile(r"^#{1,6}\s+(.+?)\s*$", re.M)
 CODE_BLOCK = re.compile(r"^```.*?^```", re.M | re.S)
-
-
-def doc_files():
-    files = [ROOT / "README.md"]
-    for folder in ("Documentation~", "Samples~"):
-        files += sorted((ROOT / folder).rglob("*.md"))
-    return files
 
 
 def slug(heading: str) -> str:
@@ -87,22 +84,18 @@ def test_every_page_is_translated(language):
                                   f"pages only in {language}: {sorted(translated - english)}"
 
 
-RECIPE = re.compile(r"new AfterimageRecipe \{([^}]*)\}")
-FIELD = re.compile(r"(\w+) = ([^,]+)")
+FRAMES_TOOL = ROOT / ".build" / "bin" / "gpuanim-demo-frames"
 
 
-def sample_recipes():
-    """The demo sample's recipes: display keyword -> (fade step, anim step, offset)."""
-    source = (ROOT / "Samples~" / "Demo" / "Editor" / "DemoLayout.cs").read_text(encoding="utf-8")
-    recipes = {}
-    for body in RECIPE.findall(source):
-        fields = dict((k, v.strip()) for k, v in FIELD.findall(body))
-        mode = fields["DisplayMode"].split(".")[1]
-        keyword = "_DISPLAY_" + re.sub(r"(?<!^)(?=[A-Z])", "_", mode).upper()
-        number = lambda key: float(fields.get(key, "0").rstrip("f"))
-        recipes[keyword] = (number("FadeStep"), number("AnimStep"),
-                            (number("OffsetX"), number("OffsetY"), number("OffsetZ")))
-    return recipes
+@pytest.fixture(scope="module")
+def sample_recipes(tmp_path_factory):
+    """The demo sample's recipes as its own code writes them (gpuanim-demo-frames' creature.json):
+    display keyword -> (fade step, anim step, offset)."""
+    if not FRAMES_TOOL.is_file():
+        pytest.skip(f"{FRAMES_TOOL} is missing: run bash .ci/build")
+    creature = write_creature(FRAMES_TOOL, tmp_path_factory.mktemp("recipes"))
+    return {DISPLAY_KEYWORDS[DISPLAY[r["displayMode"]]]: (r["fadeStep"], r["animStep"], tuple(r["offsetStep"]))
+            for r in creature["recipes"]}
 
 
 def doc_recipes(path: Path):
@@ -120,16 +113,15 @@ def doc_recipes(path: Path):
     return rows
 
 
-def test_sample_recipes_parse():
-    recipes = sample_recipes()
-    assert len(recipes) == 6 and recipes["_DISPLAY_TRAIL_SKIP_DRIFT"][2][0] < 0
+def test_sample_recipes_are_read(sample_recipes):
+    assert len(sample_recipes) == 6 and sample_recipes["_DISPLAY_TRAIL_SKIP_DRIFT"][2][0] < 0
 
 
 @pytest.mark.parametrize("page", [MANUAL / "afterimages.md"] + [MANUAL / t / "afterimages.md" for t in TRANSLATIONS],
                          ids=lambda p: str(p.relative_to(ROOT)))
-def test_recipe_table_matches_the_sample(page):
+def test_recipe_table_matches_the_sample(page, sample_recipes):
     assert page.is_file(), f"{page.relative_to(ROOT)} is missing"
-    assert doc_recipes(page) == sample_recipes()
+    assert doc_recipes(page) == sample_recipes
 
 
 CJK_CHAR = re.compile(r"[\u3400-\u9fff]")

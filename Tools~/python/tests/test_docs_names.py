@@ -105,6 +105,8 @@ from typing import Dict, List, Optional, Set, Tuple
 
 import pytest
 
+from conftest import doc_files
+
 ROOT = Path(__file__).resolve().parents[3]
 A = re.ASCII
 
@@ -1267,13 +1269,6 @@ CHECKS = {
 
 
 # --- the docs ---------------------------------------------------------------------------------
-
-def doc_files(root: Path = ROOT) -> List[Path]:
-    files = [root / "README.md"] if (root / "README.md").is_file() else []
-    for folder in ("Documentation~", "Samples~"):
-        files.extend(p for p in walk(root / folder, ".md"))
-    return files
-
 
 INDEX = SourceIndex(ROOT)
 DOC_NAMES: List[Name] = []

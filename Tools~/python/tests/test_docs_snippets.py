@@ -13,6 +13,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import doc_files
+
 ROOT = Path(__file__).resolve().parents[3]
 BUILD = ROOT / ".build"
 ASSEMBLIES = ["UnityEngine.dll", "UnityEditor.dll", "GPUAnimBaker.Core.dll",
@@ -20,13 +22,6 @@ ASSEMBLIES = ["UnityEngine.dll", "UnityEditor.dll", "GPUAnimBaker.Core.dll",
 BLOCK = re.compile(r"^```csharp\n(.*?)^```", re.M | re.S)
 USING = re.compile(r"^\s*using [\w.]+;\s*$")
 HEADER = ("using System;\nusing UnityEngine;\nusing GPUAnimBaker;\nusing GPUAnimBaker.Editor;\n")
-
-
-def doc_files():
-    files = [ROOT / "README.md"]
-    for folder in ("Documentation~", "Samples~"):
-        files += sorted((ROOT / folder).rglob("*.md"))
-    return files
 
 
 def snippets(path: Path):
