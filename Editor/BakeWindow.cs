@@ -90,6 +90,8 @@ namespace GPUAnimBaker.Editor
             precision = (Precision)EditorGUILayout.EnumPopup("Precision", precision);
             layout = (Layout)EditorGUILayout.EnumPopup("Layout", layout);
             maxWidth = EditorGUILayout.IntField("Max map width", maxWidth);
+            // Off: a vertex more than 100 times the clip's size from the rest is refused (FarVertices).
+            allowFarVertices = EditorGUILayout.Toggle("Allow far vertices", allowFarVertices);
 
             EditorGUILayout.LabelField("Mesh", EditorStyles.boldLabel);
             copies = EditorGUILayout.IntSlider("Afterimage copies", copies, 1, IndexFormatRule.MaxCopies);

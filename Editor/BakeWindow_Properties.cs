@@ -9,6 +9,7 @@ namespace GPUAnimBaker.Editor
         [SerializeField] Precision precision = Precision.Rgb24;
         [SerializeField] Layout layout = Layout.PerClip;
         [SerializeField] int maxWidth = LayoutPlan.DefaultMaxWidth;
+        [SerializeField] bool allowFarVertices;
         [SerializeField] int copies = 1;
         [SerializeField] Vector3 trailOffset;
         [SerializeField] MeshChannels keep = MeshChannelNames.Default;
@@ -30,6 +31,7 @@ namespace GPUAnimBaker.Editor
             request.Maps.Precision = precision;
             request.Maps.Layout = layout;
             request.Maps.MaxWidth = maxWidth;
+            request.Maps.AllowFarVertices = allowFarVertices;
             request.Mesh.Copies = copies;
             request.Mesh.Keep = keep;
             request.Mesh.Allow32BitIndices = allow32BitIndices;

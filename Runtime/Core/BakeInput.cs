@@ -31,6 +31,9 @@ namespace GPUAnimBaker
 
         /// <summary>Sample-rate override the frames were taken at; 0 when each clip's frame rate was used.</summary>
         public float SampleRate;
+
+        /// <summary>Bake coordinates the far-vertex rule (<see cref="FarVertices"/>) refuses, on purpose.</summary>
+        public bool AllowFarVertices;
     }
 
     /// <summary>Who made a bundle: written to the manifest's <c>source</c>.</summary>

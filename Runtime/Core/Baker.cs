@@ -34,6 +34,11 @@ namespace GPUAnimBaker
             foreach (var clip in input.Clips)
                 foreach (var frame in clip.Frames)
                     bounds.Encapsulate(frame);
+            for (var axis = 0; axis < 3; axis++)
+                if (settings.Precision != Precision.Half && bounds.Size(axis) > float.MaxValue)
+                    throw new BakeException(input.Name,
+                        $"the animation's bounds span {bounds.Size(axis):G4} on the {"xyz"[axis]} axis, beyond the float range, so no map can " +
+                        "hold them; fix the far coordinates, or scale the model down");
             var samplerParams = SamplerParams.For(settings.Precision, bounds);
 
             var encoder = new PositionEncoder(settings.Precision, samplerParams);
@@ -79,8 +84,21 @@ namespace GPUAnimBaker
                             $"has {count} vertices but {firstSource} has {vertexCount}; every frame of every clip must have the same vertices in the same order");
                     CheckCoordinates(input.Settings.Precision, frame, clip.SourceOf(f));
                 }
+                if (!input.Settings.AllowFarVertices && FarVertices.TryFind(clip.Frames, out var far))
+                    throw new BakeException(clip.SourceOf(far.Frame), FarMessage(far));
             }
             return vertexCount;
+        }
+
+        static string FarMessage(FarVertex far)
+        {
+            var c = System.Globalization.CultureInfo.InvariantCulture;
+            return string.Format(c,
+                "vertex {0} has {1} = {2:R}, {3:0} times the clip's size ({4:G4}) from the middle of its coordinates ({5:G4}); " +
+                "one vertex this far off stretches the bounds, and so the precision, of every other vertex, and is almost always " +
+                "a broken export or a vertex without bone weights. Fix the mesh, or bake with far vertices allowed " +
+                "(gpuanim-bake --allow-far-vertices; in Unity, the bake window's 'Allow far vertices')",
+                far.Vertex, far.AxisName, far.Value, far.Sizes, far.Size, far.Middle);
         }
 
         static void CheckCoordinates(Precision precision, float[] frame, string source)

@@ -66,6 +66,7 @@ namespace GPUAnimBaker
                 .EndObject();
             json.BeginObject("settings").Value("maxWidth", plan.MaxWidth);
             if (input.Settings.SampleRate > 0f) json.Value("sampleRate", input.Settings.SampleRate);
+            if (input.Settings.AllowFarVertices) json.Value("allowFarVertices", true);
             json.EndObject();
             return json.EndObject() + "\n";
         }

@@ -20,6 +20,7 @@ namespace GPUAnimBaker
             "  -gpuanim-keep normals,uv,...|none       mesh channels to keep (default uv)\n" +
             "  -gpuanim-sample-rate FPS                sample-rate override for every clip (default: each clip's rate)\n" +
             "  -gpuanim-16bit-only                     refuse meshes that need 32-bit indices\n" +
+            "  -gpuanim-allow-far-vertices             bake vertices the far-vertex rule refuses (Documentation~/bundle-format.md)\n" +
             "  -gpuanim-shader NAME                    shader of the baked materials (default: GPUAnimBaker/Unlit, or GPUAnimBaker/URP/Unlit under URP)\n" +
             "  -gpuanim-normalize                      mark the models for the import rules and re-import them first\n" +
             "  -gpuanim-export FOLDER                  also write a validation bundle per model to FOLDER/<model> (outside Assets)\n" +
@@ -53,6 +54,7 @@ namespace GPUAnimBaker
                 {
                     case "-gpuanim-normalize": options.Normalize = true; continue;
                     case "-gpuanim-16bit-only": options.Mesh.Allow32BitIndices = false; continue;
+                    case "-gpuanim-allow-far-vertices": options.Maps.AllowFarVertices = true; continue;
                 }
                 if (i + 1 >= args.Count || args[i + 1].StartsWith(Prefix))
                     throw new BakeException(Subject, $"{name} needs a value\n{Usage}");

@@ -1,3 +1,4 @@
+using System.Globalization;
 using System.Text;
 
 namespace GPUAnimBaker
@@ -5,20 +6,58 @@ namespace GPUAnimBaker
     /// <summary>Names of what a bake writes: purpose and settings as suffixes.</summary>
     public static class FileNames
     {
-        /// <summary>Replaces characters outside A-Z a-z 0-9 _ - . with '_' so a name is safe as a file name.</summary>
+        /// <summary>Longest file name, in UTF-8 bytes, that every file system the package meets accepts.</summary>
+        public const int MaxFileNameBytes = 255;
+
+        /// <summary>
+        /// Replaces every character but letters and digits (of any script, with their combining marks)
+        /// and <c>_ - .</c> with '_', so a name is safe as a file name: <c>跑步</c> stays <c>跑步</c>,
+        /// <c>a/b</c> becomes <c>a_b</c>. A character outside the Basic Multilingual Plane counts as one.
+        /// </summary>
         public static string Sanitize(string name)
         {
             if (string.IsNullOrEmpty(name)) return "_";
             var builder = new StringBuilder(name.Length);
-            foreach (var c in name)
+            for (var i = 0; i < name.Length; i++)
             {
-                var safe = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-                           c == '_' || c == '-' || c == '.';
-                builder.Append(safe ? c : '_');
+                var c = name[i];
+                var pair = char.IsHighSurrogate(c) && i + 1 < name.Length && char.IsLowSurrogate(name[i + 1]);
+                var safe = c == '_' || c == '-' || c == '.' || IsLetterOrDigit(CharUnicodeInfo.GetUnicodeCategory(name, i));
+                if (safe) builder.Append(name, i, pair ? 2 : 1);
+                else builder.Append('_');
+                if (pair) i++;
             }
             var result = builder.ToString();
             // "." and ".." are not usable as names of their own.
             return result.Trim('.').Length == 0 ? result.Replace('.', '_') : result;
+        }
+
+        static bool IsLetterOrDigit(UnicodeCategory category)
+        {
+            switch (category)
+            {
+                case UnicodeCategory.UppercaseLetter:
+                case UnicodeCategory.LowercaseLetter:
+                case UnicodeCategory.TitlecaseLetter:
+                case UnicodeCategory.ModifierLetter:
+                case UnicodeCategory.OtherLetter:
+                case UnicodeCategory.NonSpacingMark:
+                case UnicodeCategory.SpacingCombiningMark:
+                case UnicodeCategory.DecimalDigitNumber:
+                    return true;
+                default:
+                    return false;
+            }
+        }
+
+        /// <summary>Refuses a file name longer than <see cref="MaxFileNameBytes"/> UTF-8 bytes, naming <paramref name="subject"/>.</summary>
+        public static void RequireShortEnough(string fileName, string subject)
+        {
+            var bytes = Encoding.UTF8.GetByteCount(fileName);
+            if (bytes <= MaxFileNameBytes) return;
+            throw new BakeException(subject,
+                $"the file name '{fileName.Substring(0, 40)}…' would be {bytes} bytes long, more than the {MaxFileNameBytes} a file name " +
+                "may have; shorten the model or clip name");
         }
 
         /// <summary>

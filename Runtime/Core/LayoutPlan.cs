@@ -114,7 +114,10 @@ namespace GPUAnimBaker
                 if (map.Height + rows > MaxTextureSize)
                     throw new BakeException(clipNames[i],
                         $"the map '{map.Name}' would be {map.Height + rows} texels high, more than Unity's {MaxTextureSize}; " +
-                        "lower the sample rate, use the per-clip layout, or raise the max width");
+                        (layout == Layout.Atlas
+                            ? "lower the sample rate, use the per-clip layout, or raise the max width"
+                            : "lower the sample rate (fewer frames)" +
+                              (rowsPerFrame > 1 && maxWidth < MaxTextureSize ? ", raise the max width" : "") + " or split the clip"));
                 clips[i] = new ClipPlacement(maps.IndexOf(map), map.Height, clipFrames[i], rowsPerFrame);
                 map.Height += (int)rows;
                 map.Clips.Add(i);
@@ -127,7 +130,9 @@ namespace GPUAnimBaker
         static MapSetPlan NewMap(string model, string clip, Precision precision, int width)
         {
             var name = FileNames.MapName(model, clip, precision);
-            return new MapSetPlan { Name = name, Width = width, Files = FileNames.MapFiles(name, precision) };
+            var files = FileNames.MapFiles(name, precision);
+            foreach (var file in files) FileNames.RequireShortEnough(file, clip ?? model);
+            return new MapSetPlan { Name = name, Width = width, Files = files };
         }
 
         static void RequireUniqueNames(string model, IList<string> clipNames)
@@ -137,6 +142,7 @@ namespace GPUAnimBaker
             {
                 if (string.IsNullOrEmpty(name)) throw new BakeException(model, "a clip has no name; give every clip a name");
                 var file = FileNames.Sanitize(name);
+                FileNames.RequireShortEnough(file, name.Length > 40 ? name.Substring(0, 40) + "…" : name);
                 if (seen.TryGetValue(file, out var other))
                     throw new BakeException(model,
                         $"clips '{other}' and '{name}' would write the same files ('{file}'); rename one of them");

@@ -87,7 +87,7 @@ namespace GPUAnimBaker.Tests
             File.WriteAllText(Path.Combine(outDir, "notes.txt"), "my work");
             var input = Input(Precision.Rgb24);
             var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng));
-            StringAssert.Contains("not a bundle", e.Message);
+            StringAssert.Contains("holds no bundle", e.Message);
             Assert.AreEqual(new[] { "notes.txt" }, Listing(outDir));
         }
 
@@ -97,6 +97,205 @@ namespace GPUAnimBaker.Tests
             var input = Input(Precision.Rgb24);
             var e = Assert.Throws<BakeException>(() => BundleWriter.Write(Path.Combine(root, "no/such/Fox"), input, Baker.Bake(input), FakePng));
             StringAssert.Contains("parent does not exist", e.Message);
+        }
+
+        static string[] Tree(string dir)
+        {
+            var names = Array.ConvertAll(Directory.GetFileSystemEntries(dir, "*", SearchOption.AllDirectories),
+                p => p.Substring(dir.Length + 1).Replace('\\', '/'));
+            Array.Sort(names, StringComparer.Ordinal);
+            return names;
+        }
+
+        static BakeInput Frames(int count)
+        {
+            var input = new BakeInput { Name = "Fox" };
+            var clip = new ClipFrames { Name = "Run", Length = 1f, Loop = true };
+            for (var f = 0; f < count; f++) clip.Frames.Add(new[] { f, 1f, 2f, 3.5f, -4f, 5f });
+            input.Clips.Add(clip);
+            return input;
+        }
+
+        static void Bake(string outDir, BakeInput input) => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
+
+        [Test]
+        public void Write_ReBake_KeepsEveryFileTheEarlierManifestDoesNotList()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Bake(outDir, Frames(3));
+            File.WriteAllText(Path.Combine(outDir, "precious.txt"), "mine");
+            Directory.CreateDirectory(Path.Combine(outDir, "src", "frames"));
+            File.WriteAllText(Path.Combine(outDir, "src", "job.json"), "{}");
+            File.WriteAllText(Path.Combine(outDir, "reference", "Run", "notes.txt"), "mine too");
+            Bake(outDir, Frames(2));
+            Assert.AreEqual(new[]
+            {
+                "Fox_Run_AnimMap_RGB24.png", "manifest.json", "precious.txt", "reference", "reference/Run", "reference/Run/0000.obj",
+                "reference/Run/0001.obj", "reference/Run/notes.txt", "src", "src/frames", "src/job.json"
+            }, Tree(outDir));
+            StringAssert.Contains("\"frames\": 2", File.ReadAllText(Path.Combine(outDir, "manifest.json")));
+        }
+
+        [Test]
+        public void Write_ReBakeOfOtherClips_RemovesTheOldReferenceFolders()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Bake(outDir, Frames(2));
+            var walk = Frames(2);
+            walk.Clips[0].Name = "Walk";
+            Bake(outDir, walk);
+            Assert.AreEqual(new[] { "Fox_Walk_AnimMap_RGB24.png", "manifest.json", "reference", "reference/Walk", "reference/Walk/0000.obj",
+                "reference/Walk/0001.obj" }, Tree(outDir));
+        }
+
+        [TestCase("{\"note\": \"gpuanim-bundle\"}", "does not name the bundle format")]
+        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 2}", "another format version")]
+        [TestCase("not json \"gpuanim-bundle\"", "is not JSON (line 1, column 1")]
+        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 1, \"maps\": [{\"files\": [\"../../victim.png\"]}], \"clips\": []}",
+            "which is not a path inside the bundle")]
+        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 1, \"maps\": [], \"clips\": [{\"reference\": \"/etc\", \"frames\": 1}]}",
+            "which is not a path inside the bundle")]
+        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 1}", "lists no 'maps' or 'clips'")]
+        public void Write_FolderWhoseManifestIsNotAnEarlierBundle_IsLeftUntouched(string manifest, string message)
+        {
+            var outDir = Path.Combine(root, "Mine");
+            Directory.CreateDirectory(outDir);
+            File.WriteAllText(Path.Combine(outDir, "manifest.json"), manifest);
+            File.WriteAllText(Path.Combine(outDir, "precious.txt"), "mine");
+            var e = Assert.Throws<BakeException>(() => Bake(outDir, Frames(2)));
+            StringAssert.Contains(message, e.Message);
+            StringAssert.Contains("left untouched", e.Message);
+            Assert.AreEqual(new[] { "manifest.json", "precious.txt" }, Tree(outDir));
+            Assert.AreEqual(manifest, File.ReadAllText(Path.Combine(outDir, "manifest.json")));
+        }
+
+        [Test]
+        public void Write_WouldOverwriteAFileTheEarlierBundleDoesNotList_IsRefused()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Bake(outDir, Frames(2));
+            File.WriteAllText(Path.Combine(outDir, "reference", "Run", "0003.obj"), "mine");
+            var before = Tree(outDir);
+            var e = Assert.Throws<BakeException>(() => Bake(outDir, Frames(5)));
+            StringAssert.EndsWith("0003.obj", e.Subject);
+            StringAssert.Contains("not listed by the earlier bundle", e.Message);
+            Assert.AreEqual(before, Tree(outDir));
+            Assert.AreEqual("mine", File.ReadAllText(Path.Combine(outDir, "reference", "Run", "0003.obj")));
+        }
+
+        [Test]
+        public void Write_FailingWhileStaging_KeepsTheEarlierBundleAndLeavesNothing()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Bake(outDir, Frames(2));
+            var before = Tree(outDir);
+            var manifest = File.ReadAllText(Path.Combine(outDir, "manifest.json"));
+            var input = Frames(4);
+            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng,
+                (c, f, path) => { if (f == 2) throw new IOException("Disk full"); File.WriteAllText(path, "v 0 0 0\n"); }));
+            StringAssert.Contains("the disk is full", e.Message);
+            Assert.AreEqual(before, Tree(outDir));
+            Assert.AreEqual(manifest, File.ReadAllText(Path.Combine(outDir, "manifest.json")));
+        }
+
+        [Test]
+        public void Write_FailingIntoANewFolder_LeavesNoFolder()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            var input = Frames(2);
+            Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng,
+                (c, f, path) => throw new UnauthorizedAccessException("denied")));
+            Assert.AreEqual(new string[0], Listing(root));
+        }
+
+        [Test]
+        public void Write_StagesInsideTheOutputFolder()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Directory.CreateDirectory(outDir);
+            string staged = null;
+            var input = Frames(1);
+            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng, (c, f, path) =>
+            {
+                staged = path;
+                File.WriteAllText(path, "v 0 0 0\n");
+            });
+            StringAssert.StartsWith(Path.Combine(outDir, ".gpuanim-new-"), staged);
+            Assert.AreEqual(new[] { "Fox" }, Listing(root), "nothing is written beside the output folder");
+        }
+
+        /// <summary>The state a swap from bundle A (2 frames) to B (3 frames) is in when it is cut short after <paramref name="moved"/> new files.</summary>
+        void Interrupt(string outDir, string id, int moved, bool manifestIn)
+        {
+            var b = Path.Combine(root, "B");
+            Bake(b, Frames(3));
+            var staging = Path.Combine(outDir, ".gpuanim-new-" + id);
+            var old = Path.Combine(outDir, ".gpuanim-old-" + id);
+            CopyTree(b, staging);
+            Directory.CreateDirectory(old);
+            var owned = new[] { "manifest.json", "Fox_Run_AnimMap_RGB24.png", "reference/Run/0000.obj", "reference/Run/0001.obj" };
+            foreach (var file in owned) MoveFile(outDir, old, file);
+            var files = new[] { "Fox_Run_AnimMap_RGB24.png", "reference/Run/0000.obj", "reference/Run/0001.obj", "reference/Run/0002.obj" };
+            for (var i = 0; i < moved; i++) MoveFile(staging, outDir, files[i]);
+            if (manifestIn) MoveFile(staging, outDir, "manifest.json");
+            Directory.Delete(b, true);
+        }
+
+        [TestCase(0)]
+        [TestCase(2)]
+        [TestCase(4)]
+        public void Recover_SwapCutShortBeforeTheNewManifest_RollsBackToTheEarlierBundle(int moved)
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Bake(outDir, Frames(2));
+            File.WriteAllText(Path.Combine(outDir, "precious.txt"), "mine");
+            var before = Tree(outDir);
+            var manifest = File.ReadAllText(Path.Combine(outDir, "manifest.json"));
+            Interrupt(outDir, "cut", moved, false);
+            Assert.IsFalse(File.Exists(Path.Combine(outDir, "manifest.json")), "mid-swap the folder is no bundle");
+            BundleWriter.Recover(outDir);
+            Assert.AreEqual(before, Tree(outDir));
+            Assert.AreEqual(manifest, File.ReadAllText(Path.Combine(outDir, "manifest.json")));
+        }
+
+        [Test]
+        public void Recover_SwapCutShortAfterTheNewManifest_FinishesIt()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Bake(outDir, Frames(2));
+            Interrupt(outDir, "late", 4, true);
+            BundleWriter.Recover(outDir);
+            Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGB24.png", "manifest.json", "reference", "reference/Run", "reference/Run/0000.obj",
+                "reference/Run/0001.obj", "reference/Run/0002.obj" }, Tree(outDir));
+            StringAssert.Contains("\"frames\": 3", File.ReadAllText(Path.Combine(outDir, "manifest.json")));
+        }
+
+        [Test]
+        public void Write_AfterAnInterruptedStaging_RemovesWhatItLeft()
+        {
+            var outDir = Path.Combine(root, "Fox");
+            Bake(outDir, Frames(2));
+            Directory.CreateDirectory(Path.Combine(outDir, ".gpuanim-new-old1", "reference"));
+            File.WriteAllText(Path.Combine(outDir, ".gpuanim-new-old1", "half.png"), "x");
+            Bake(outDir, Frames(2));
+            Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGB24.png", "manifest.json", "reference" }, Listing(outDir));
+        }
+
+        static void CopyTree(string from, string to)
+        {
+            foreach (var file in Directory.GetFiles(from, "*", SearchOption.AllDirectories))
+            {
+                var target = Path.Combine(to, file.Substring(from.Length + 1));
+                Directory.CreateDirectory(Path.GetDirectoryName(target));
+                File.Copy(file, target);
+            }
+        }
+
+        static void MoveFile(string from, string to, string file)
+        {
+            var target = Path.Combine(to, file);
+            Directory.CreateDirectory(Path.GetDirectoryName(target));
+            File.Move(Path.Combine(from, file), target);
         }
 
         static string[] Listing(string dir)

@@ -110,6 +110,46 @@ namespace GPUAnimBaker.Tests
         [TestCase("Armature|Run 01", ExpectedResult = "Armature_Run_01")]
         [TestCase("..", ExpectedResult = "__")]
         [TestCase("", ExpectedResult = "_")]
-        public string Sanitize_KeepsSafeCharacters(string name) => FileNames.Sanitize(name);
+        [TestCase("跑步", ExpectedResult = "跑步")]
+        [TestCase("走路 02", ExpectedResult = "走路_02")]
+        [TestCase("Ünïcødé-ok.v2", ExpectedResult = "Ünïcødé-ok.v2")]
+        [TestCase("हिन्दी", ExpectedResult = "हिन्दी")]
+        [TestCase("a\U0001F600b", ExpectedResult = "a_b")]
+        [TestCase("\U00020000x", ExpectedResult = "\U00020000x")]
+        [TestCase("tab\tnul\0", ExpectedResult = "tab_nul_")]
+        public string Sanitize_KeepsLettersAndDigitsOfAnyScript(string name) => FileNames.Sanitize(name);
+
+        [Test]
+        public void Create_TwoChineseClipNamesOfOneLength_DoNotCollide()
+        {
+            var plan = LayoutPlan.Create("狐狸", Precision.Rgb24, Layout.PerClip, 8, 2048, new[] { "跑步", "走路" }, new[] { 4, 4 });
+            Assert.AreEqual("狐狸_跑步_AnimMap_RGB24", plan.Maps[0].Name);
+            Assert.AreEqual("狐狸_走路_AnimMap_RGB24", plan.Maps[1].Name);
+        }
+
+        [Test]
+        public void Create_NameTooLongForAFileName_IsRefusedBeforeWriting()
+        {
+            var e = Assert.Throws<BakeException>(() =>
+                LayoutPlan.Create("M", Precision.Rgb24, Layout.Atlas, 8, 2048, new[] { new string('x', 300) }, new[] { 4 }));
+            StringAssert.Contains("300 bytes long, more than the 255", e.Message);
+            StringAssert.Contains("shorten the model or clip name", e.Message);
+            e = Assert.Throws<BakeException>(() =>
+                LayoutPlan.Create(new string('m', 240), Precision.Rgb24x2, Layout.PerClip, 8, 2048, new[] { "Run" }, new[] { 4 }));
+            StringAssert.Contains("more than the 255", e.Message);
+        }
+
+        [Test]
+        public void Create_TooTallPerClipMap_DoesNotAdviseThePerClipLayout()
+        {
+            var e = Assert.Throws<BakeException>(() =>
+                LayoutPlan.Create("M", Precision.Rgb24, Layout.PerClip, 70000, 2048, new[] { "Run" }, new[] { 470 }));
+            StringAssert.Contains("16450 texels high", e.Message);
+            StringAssert.DoesNotContain("per-clip layout", e.Message);
+            StringAssert.Contains("raise the max width", e.Message);
+            e = Assert.Throws<BakeException>(() =>
+                LayoutPlan.Create("M", Precision.Rgb24, Layout.Atlas, 70000, 2048, new[] { "Run" }, new[] { 470 }));
+            StringAssert.Contains("use the per-clip layout", e.Message);
+        }
     }
 }

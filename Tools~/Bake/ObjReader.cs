@@ -2,41 +2,196 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
+using System.Text;
 
 namespace GPUAnimBaker.Offline
 {
-    /// <summary>Reads the vertex positions (`v` lines) of a Wavefront OBJ file, in file order.</summary>
+    /// <summary>
+    /// Reads the vertex positions (`v` lines) of a Wavefront OBJ frame, in file order, by the
+    /// contract of Documentation~/bundle-format.md ("OBJ frames") that gpuanim-check's reader
+    /// follows too; Tools~/testcases/obj-frames.json holds the cases both are tested against.
+    /// </summary>
     static class ObjReader
     {
+        public const string NoVertices = "the file has no vertices ('v' lines); is it an OBJ frame?";
+
         public static float[] ReadPositions(string path)
         {
+            byte[] bytes;
+            try
+            {
+                bytes = File.ReadAllBytes(path);
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                throw new BakeException(path, $"cannot read the frame ({e.Message}); check that it is readable");
+            }
+            return ReadPositions(bytes, path);
+        }
+
+        /// <summary>The positions of an OBJ file's bytes; <paramref name="path"/> names it in messages.</summary>
+        public static float[] ReadPositions(byte[] bytes, string path)
+        {
             var xyz = new List<float>();
+            var position = bytes.Length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
             var lineNumber = 0;
-            foreach (var line in File.ReadLines(path))
+            var tokens = new List<KeyValuePair<int, int>>();
+            while (position < bytes.Length)
             {
                 lineNumber++;
-                if (line.Length < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
-                var parts = line.Split((char[])null, StringSplitOptions.RemoveEmptyEntries);
-                if (parts.Length < 4)
-                    throw new BakeException($"{path}:{lineNumber}", "a 'v' line needs three coordinates");
-                for (var axis = 1; axis <= 3; axis++)
-                    xyz.Add(ParseCoordinate(parts[axis], path, lineNumber));
+                var start = position;
+                while (position < bytes.Length && bytes[position] != '\n' && bytes[position] != '\r') position++;
+                var end = position;
+                if (position < bytes.Length)
+                {
+                    if (bytes[position] == '\r' && position + 1 < bytes.Length && bytes[position + 1] == '\n') position++;
+                    position++;
+                }
+                Tokenize(bytes, start, end, tokens);
+                if (tokens.Count == 0 || tokens[0].Value != 1 || bytes[tokens[0].Key] != 'v') continue;
+                ReadVertex(bytes, tokens, xyz, path, lineNumber);
             }
-            if (xyz.Count == 0) throw new BakeException(path, "the file has no vertices ('v' lines); is it an OBJ frame?");
+            if (xyz.Count == 0) throw new BakeException(path, NoVertices);
             return xyz.ToArray();
         }
 
-        static float ParseCoordinate(string text, string path, int line)
+        /// <summary>(start, length) of each run of bytes between spaces and tabs in [start, end).</summary>
+        static void Tokenize(byte[] bytes, int start, int end, List<KeyValuePair<int, int>> tokens)
         {
-            if (float.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out var value)) return value;
-            // Non-finite values are read as such, so the baker can say which vertex is not finite.
-            switch (text.ToLowerInvariant())
+            tokens.Clear();
+            var i = start;
+            while (i < end)
             {
-                case "nan": case "-nan": case "+nan": return float.NaN;
-                case "inf": case "+inf": case "infinity": return float.PositiveInfinity;
-                case "-inf": case "-infinity": return float.NegativeInfinity;
+                while (i < end && (bytes[i] == ' ' || bytes[i] == '\t')) i++;
+                if (i == end) break;
+                var first = i;
+                while (i < end && bytes[i] != ' ' && bytes[i] != '\t') i++;
+                tokens.Add(new KeyValuePair<int, int>(first, i - first));
             }
-            throw new BakeException($"{path}:{line}", $"cannot read the coordinate '{text}' as a number");
         }
+
+        static void ReadVertex(byte[] bytes, List<KeyValuePair<int, int>> tokens, List<float> xyz, string path, int line)
+        {
+            var vertex = xyz.Count / 3;
+            var values = new float[Math.Max(0, tokens.Count - 1)];
+            for (var t = 1; t < tokens.Count; t++)
+            {
+                var token = tokens[t];
+                var text = Encoding.UTF8.GetString(bytes, token.Key, token.Value);
+                if (IsNonFiniteWord(bytes, token.Key, token.Value))
+                    throw new BakeException($"{path}:{line}",
+                        $"vertex {vertex} has the coordinate '{text}', which is not finite; fix the mesh or the animation so every position is finite");
+                if (!IsDecimal(bytes, token.Key, token.Value))
+                    throw new BakeException($"{path}:{line}", $"cannot read the coordinate '{text}' as a number");
+                values[t - 1] = (float)ParseDouble(text);
+                if (float.IsInfinity(values[t - 1]))
+                    throw new BakeException($"{path}:{line}",
+                        $"vertex {vertex} has the coordinate '{text}', beyond the float range (±3.4e38); fix the mesh or scale the model down");
+            }
+            if (values.Length < 3) throw new BakeException($"{path}:{line}", "a 'v' line needs three coordinates");
+            xyz.Add(values[0]);
+            xyz.Add(values[1]);
+            xyz.Add(values[2]);
+        }
+
+        /// <summary>
+        /// The nearest double of a decimal number (the contract's grammar, checked before). Mono refuses
+        /// to parse a value beyond the double range, where .NET Core returns infinity: that is the only
+        /// way a checked number fails here, so it reads as an infinity, or as 0 for a negative exponent.
+        /// </summary>
+        static double ParseDouble(string text)
+        {
+            if (double.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out var value)) return value;
+            var e = text.IndexOfAny(new[] { 'e', 'E' });
+            if (e >= 0 && e + 1 < text.Length && text[e + 1] == '-') return 0.0;
+            return text[0] == '-' ? double.NegativeInfinity : double.PositiveInfinity;
+        }
+
+        /// <summary>ASCII <c>[+-]?(D+[.D*]|.D+)([eE][+-]?D+)?</c>.</summary>
+        static bool IsDecimal(byte[] b, int start, int length)
+        {
+            var i = start;
+            var end = start + length;
+            if (i < end && (b[i] == '+' || b[i] == '-')) i++;
+            var digits = 0;
+            while (i < end && IsDigit(b[i]))
+            {
+                i++;
+                digits++;
+            }
+            if (i < end && b[i] == '.')
+            {
+                i++;
+                while (i < end && IsDigit(b[i]))
+                {
+                    i++;
+                    digits++;
+                }
+            }
+            if (digits == 0) return false;
+            if (i < end && (b[i] == 'e' || b[i] == 'E'))
+            {
+                i++;
+                if (i < end && (b[i] == '+' || b[i] == '-')) i++;
+                var exponent = 0;
+                while (i < end && IsDigit(b[i]))
+                {
+                    i++;
+                    exponent++;
+                }
+                if (exponent == 0) return false;
+            }
+            return i == end;
+        }
+
+        static bool IsDigit(byte c) => c >= '0' && c <= '9';
+
+        /// <summary><c>nan</c>, <c>inf</c> or <c>infinity</c>, any case, with an optional sign.</summary>
+        static bool IsNonFiniteWord(byte[] b, int start, int length)
+        {
+            if (length > 0 && (b[start] == '+' || b[start] == '-'))
+            {
+                start++;
+                length--;
+            }
+            if (length != 3 && length != 8) return false;
+            var word = Encoding.ASCII.GetString(b, start, length).ToLowerInvariant();
+            return word == "nan" || word == "inf" || word == "infinity";
+        }
+    }
+
+    /// <summary>Orders frame files by natural sort: digit runs compare by value, so frame_2 comes before frame_10.</summary>
+    sealed class NaturalOrder : IComparer<string>
+    {
+        public static readonly NaturalOrder Instance = new NaturalOrder();
+
+        public int Compare(string a, string b)
+        {
+            int i = 0, j = 0;
+            while (i < a.Length && j < b.Length)
+            {
+                if (IsDigit(a[i]) && IsDigit(b[j]))
+                {
+                    int startA = i, startB = j;
+                    while (i < a.Length && IsDigit(a[i])) i++;
+                    while (j < b.Length && IsDigit(b[j])) j++;
+                    var runA = a.Substring(startA, i - startA).TrimStart('0');
+                    var runB = b.Substring(startB, j - startB).TrimStart('0');
+                    if (runA.Length != runB.Length) return runA.Length.CompareTo(runB.Length);
+                    var byValue = string.CompareOrdinal(runA, runB);
+                    if (byValue != 0) return byValue;
+                }
+                else
+                {
+                    if (a[i] != b[j]) return a[i].CompareTo(b[j]);
+                    i++;
+                    j++;
+                }
+            }
+            if (i < a.Length || j < b.Length) return (a.Length - i).CompareTo(b.Length - j);
+            return string.CompareOrdinal(a, b);
+        }
+
+        static bool IsDigit(char c) => c >= '0' && c <= '9';
     }
 }

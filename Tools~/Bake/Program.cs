@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 
@@ -10,98 +11,197 @@ namespace GPUAnimBaker.Offline
     /// </summary>
     static class Program
     {
-        const string Usage =
-            "usage: gpuanim-bake JOB.json --out DIR\n\n" +
+        const int ExitBaked = 0, ExitBadInput = 1, ExitBadUsage = 2, ExitInternal = 3;
+
+        static string Usage =>
+            "usage: gpuanim-bake JOB.json --out DIR [--allow-far-vertices]\n\n" +
             "Bakes the clips of a job into a bundle: manifest.json, position maps and reference/<clip>/ frames.\n\n" +
-            "JOB.json:\n" +
-            "  {\"name\": \"Fox\", \"precision\": \"rgb24\", \"layout\": \"atlas\", \"maxWidth\": 2048,\n" +
-            "   \"clips\": [{\"name\": \"Run\", \"length\": 1.158, \"loop\": true, \"frames\": \"frames/Run\"}]}\n" +
-            "  precision: rgb24 (default) | rgb24-axis | rgb24x2 | half\n" +
-            "  layout:    per-clip (default) | atlas\n" +
-            "  frames:    a folder of OBJ files, one per frame in name order, evenly spaced over\n" +
-            "             [0, length) when the clip loops and [0, length] when it does not;\n" +
-            "             relative paths are relative to the job file's folder.\n\n" +
-            "Exit status: 0 baked, 1 bad input (one line says which file and what to do), 2 bad usage.";
+            JobFile.Help() + "\n" +
+            "Frames: each clip's folder holds one OBJ file (.obj, any case) per frame, in natural name order\n" +
+            "  (frame_2 before frame_10), evenly spaced over [0, length) when the clip loops and [0, length]\n" +
+            "  when it does not. Only 'v' lines are read (faces are ignored); Documentation~/bundle-format.md,\n" +
+            "  'OBJ frames', is the exact contract. A vertex far off the rest (more than 100 times the clip's\n" +
+            "  size from its middle, 'Far vertices') is refused unless --allow-far-vertices is given.\n\n" +
+            "--out DIR: a new folder, an empty one, or the folder of an earlier bundle. A re-bake replaces only\n" +
+            "  the files the earlier bundle's manifest lists; any other file in DIR is kept, and a file the\n" +
+            "  new bundle would overwrite that the earlier one does not list is an error. Any other non-empty\n" +
+            "  folder is refused. The bundle is written inside DIR and moved into place at the end, so an\n" +
+            "  interrupted bake leaves the earlier bundle (and the next run tidies up what it left).\n\n" +
+            "Exit status: 0 baked, 1 bad input (one line says which file and what to do), 2 bad usage,\n" +
+            "  3 an internal error (a bug; please report the line it prints).";
 
         static int Main(string[] args)
         {
-            if (args.Contains("--help") || args.Contains("-h"))
-            {
-                Console.WriteLine(Usage);
-                return 0;
-            }
-            if (args.Contains("--version"))
-            {
-                Console.WriteLine("gpuanim-bake " + PackageVersion.Value);
-                return 0;
-            }
-            string job = null, outDir = null;
-            for (var i = 0; i < args.Length; i++)
-            {
-                if (args[i] == "--out" && i + 1 < args.Length) outDir = args[++i];
-                else if (job == null && !args[i].StartsWith("-")) job = args[i];
-                else return UsageError($"unexpected argument '{args[i]}'");
-            }
-            if (job == null || outDir == null) return UsageError("a job file and --out DIR are required");
             try
             {
-                var input = LoadJob(job, out var referenceFiles);
-                var result = Baker.Bake(input);
-                BundleWriter.Write(outDir, input, result, PngWriter.EncodeRgb24, (c, f, path) => File.Copy(referenceFiles[c][f], path));
-                Report(outDir, input, result);
-                return 0;
+                return Run(args);
             }
             catch (BakeException e)
             {
-                Console.Error.WriteLine("gpuanim-bake: error: " + e.OneLine);
-                return 1;
+                return Fail(ExitBadInput, "gpuanim-bake: error: " + e.OneLine);
+            }
+            catch (Exception e)
+            {
+                return Fail(ExitInternal, $"gpuanim-bake: internal error: {e.GetType().Name}: {FirstLine(e.Message)}; please report it");
             }
         }
 
-        /// <summary>Reads the job and every OBJ frame it names into a bake input.</summary>
-        static BakeInput LoadJob(string jobPath, out string[][] referenceFiles)
+        static int Run(string[] args)
         {
-            var settings = JobFile.Load(jobPath, out var job);
-            var input = new BakeInput { Name = job.Name, Settings = settings };
+            if (args.Contains("--help") || args.Contains("-h"))
+            {
+                Print(Usage);
+                return ExitBaked;
+            }
+            if (args.Contains("--version"))
+            {
+                Print("gpuanim-bake " + PackageVersion.Value);
+                return ExitBaked;
+            }
+            string job = null, outDir = null;
+            var allowFar = false;
+            for (var i = 0; i < args.Length; i++)
+            {
+                var arg = args[i];
+                if (arg == "--out" || arg.StartsWith("--out="))
+                {
+                    var value = arg == "--out" ? (i + 1 < args.Length ? args[++i] : null) : arg.Substring("--out=".Length);
+                    if (string.IsNullOrWhiteSpace(value) || (arg == "--out" && value.StartsWith("-")))
+                        return UsageError("--out needs a folder: --out DIR");
+                    outDir = value;
+                }
+                else if (arg == "--allow-far-vertices") allowFar = true;
+                else if (arg.StartsWith("-") && arg != "-") return UsageError($"unknown option '{arg}'");
+                else if (job == null) job = arg;
+                else return UsageError($"one job file at a time; '{job}' and '{arg}' were given");
+            }
+            if (job == null) return UsageError("no job file; pass JOB.json");
+            if (outDir == null) return UsageError("no output folder; pass --out DIR");
+
+            var input = LoadJob(job, allowFar, out var referenceFiles);
+            var result = Baker.Bake(input);
+            BundleWriter.Write(outDir, input, result, PngWriter.EncodeRgb24, (c, f, path) => File.Copy(referenceFiles[c][f], path));
+            Report(outDir, input, result);
+            return ExitBaked;
+        }
+
+        /// <summary>
+        /// Reads the job and every OBJ frame it names into a bake input. The map layout is planned from
+        /// the first frame of each clip and the file counts before the other frames are read, so a map
+        /// that would be too big is refused at once.
+        /// </summary>
+        static BakeInput LoadJob(string jobPath, bool allowFar, out string[][] referenceFiles)
+        {
+            var job = JobFile.Load(jobPath);
+            var input = new BakeInput { Name = job.Name, Settings = job.Settings };
+            input.Settings.AllowFarVertices = allowFar;
             input.Source.Input = Path.GetFileName(jobPath);
             var jobDir = Path.GetDirectoryName(Path.GetFullPath(jobPath));
-            referenceFiles = new string[job.Clips.Length][];
-            for (var c = 0; c < job.Clips.Length; c++)
+            referenceFiles = new string[job.Clips.Count][];
+            for (var c = 0; c < job.Clips.Count; c++)
+                referenceFiles[c] = FrameFiles(jobDir, job.Clips[c], c);
+
+            var first = new float[job.Clips.Count][];
+            for (var c = 0; c < job.Clips.Count; c++) first[c] = ObjReader.ReadPositions(referenceFiles[c][0]);
+            LayoutPlan.Create(job.Name, job.Settings.Precision, job.Settings.Layout, first[0].Length / 3, job.Settings.MaxWidth,
+                job.Clips.Select(c => c.Name).ToList(), referenceFiles.Select(f => f.Length).ToList());
+
+            for (var c = 0; c < job.Clips.Count; c++)
             {
                 var entry = job.Clips[c];
-                var folder = Path.Combine(jobDir, entry.Frames);
-                if (!Directory.Exists(folder))
-                    throw new BakeException(folder, $"frame folder of clip '{entry.Name}' does not exist (named in {jobPath})");
-                var files = Directory.GetFiles(folder, "*.obj").OrderBy(f => Path.GetFileName(f), StringComparer.Ordinal).ToArray();
-                if (files.Length == 0)
-                    throw new BakeException(folder, $"frame folder of clip '{entry.Name}' has no .obj files; export one OBJ per frame");
-                var clip = new ClipFrames { Name = entry.Name, Length = (float)entry.Length.Value, Loop = entry.Loop };
-                foreach (var file in files)
+                var clip = new ClipFrames { Name = entry.Name, Length = (float)entry.Length, Loop = entry.Loop };
+                var files = referenceFiles[c];
+                for (var f = 0; f < files.Length; f++)
                 {
-                    clip.Frames.Add(ObjReader.ReadPositions(file));
-                    clip.FrameSources.Add(file);
+                    clip.Frames.Add(f == 0 ? first[c] : ObjReader.ReadPositions(files[f]));
+                    clip.FrameSources.Add(files[f]);
                 }
                 input.Clips.Add(clip);
-                referenceFiles[c] = files;
             }
             return input;
+        }
+
+        /// <summary>The OBJ files of a clip's frame folder, in natural name order.</summary>
+        static string[] FrameFiles(string jobDir, JobClip entry, int index)
+        {
+            var key = $"clips[{index}].frames";
+            string folder;
+            try
+            {
+                folder = Path.GetFullPath(Path.Combine(jobDir, entry.Frames));
+            }
+            catch (Exception e) when (e is ArgumentException || e is NotSupportedException || e is PathTooLongException)
+            {
+                throw new BakeException(entry.Where, $"{key}: '{entry.Frames}' is not a usable folder path ({e.Message})");
+            }
+            if (File.Exists(folder))
+                throw new BakeException(folder, $"is a file, not a folder of OBJ frames (named by {key} of clip '{entry.Name}' in {entry.Where})");
+            if (!Directory.Exists(folder))
+                throw new BakeException(folder, $"frame folder of clip '{entry.Name}' does not exist (named by {key} in {entry.Where})");
+            string[] all;
+            try
+            {
+                all = Directory.GetFiles(folder);
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                throw new BakeException(folder, $"cannot list the frame folder of clip '{entry.Name}' ({e.Message}); check that it is readable");
+            }
+            var files = all.Where(f => string.Equals(Path.GetExtension(f), ".obj", StringComparison.OrdinalIgnoreCase))
+                .OrderBy(Path.GetFileName, NaturalOrder.Instance).ToArray();
+            if (files.Length > 0) return files;
+            var others = all.Select(Path.GetFileName).OrderBy(n => n, StringComparer.Ordinal).Take(3).ToList();
+            throw new BakeException(folder, $"frame folder of clip '{entry.Name}' has no .obj files" +
+                                            (others.Count > 0 ? $" (it holds {all.Length} other file(s), such as '{string.Join("', '", others)}')" : "") +
+                                            "; export one OBJ per frame");
         }
 
         static void Report(string outDir, BakeInput input, BakeResult result)
         {
             var plan = result.Plan;
-            Console.WriteLine($"baked '{input.Name}': {plan.VertexCount} vertices, {input.Clips.Count} clips, " +
-                              $"{plan.Precision.ToName()}, {plan.Layout.ToName()}, {plan.RowsPerFrame} row(s) per frame");
+            var lines = new List<string>
+            {
+                $"baked '{input.Name}': {plan.VertexCount} vertices, {input.Clips.Count} clips, " +
+                $"{plan.Precision.ToName()}, {plan.Layout.ToName()}, {plan.RowsPerFrame} row(s) per frame"
+            };
             foreach (var map in plan.Maps)
-                Console.WriteLine($"  {string.Join(" + ", map.Files)}  {map.Width} x {map.Height}");
-            Console.WriteLine($"  texture memory {plan.TextureBytes / 1024.0:0.0} KiB -> {Path.GetFullPath(outDir)}");
+                lines.Add($"  {string.Join(" + ", map.Files)}  {map.Width} x {map.Height}");
+            lines.Add($"  texture memory {plan.TextureBytes / 1024.0:0.0} KiB -> {Path.GetFullPath(outDir)}");
+            Print(string.Join("\n", lines));
         }
 
-        static int UsageError(string message)
+        /// <summary>Writes to stdout; a reader that went away (`| head -1`) does not undo a finished bake.</summary>
+        static void Print(string text)
         {
-            Console.Error.WriteLine("gpuanim-bake: error: " + message);
-            Console.Error.WriteLine("usage: gpuanim-bake JOB.json --out DIR   (--help for the job format)");
-            return 2;
+            try
+            {
+                Console.Out.WriteLine(text);
+                Console.Out.Flush();
+            }
+            catch (IOException)
+            {
+            }
+        }
+
+        static int Fail(int status, string line)
+        {
+            try
+            {
+                Console.Error.WriteLine(line);
+            }
+            catch (IOException)
+            {
+            }
+            return status;
+        }
+
+        static int UsageError(string message) =>
+            Fail(ExitBadUsage, $"gpuanim-bake: error: {message} (usage: gpuanim-bake JOB.json --out DIR [--allow-far-vertices]; --help for more)");
+
+        static string FirstLine(string message)
+        {
+            var end = message.IndexOfAny(new[] { '\r', '\n' });
+            return end < 0 ? message : message.Substring(0, end);
         }
     }
 }

@@ -111,11 +111,11 @@ def test_zero_length_clip(tmp_path):
 
 
 @pytest.mark.parametrize("text, words", [
-    ("{not json", ["job.json", "not a valid job file"]),
-    ('{"clips": []}', ["job.json", "'name'"]),
+    ("{not json", ["job.json:1:2", "not valid JSON"]),
+    ('{"clips": []}', ["job.json:1", "name: missing"]),
     ('{"name": "M", "precision": "rgb16", "clips": [{"name": "a", "length": 1, "frames": "f"}]}',
      ["job.json", "rgb16", "rgb24 | rgb24-axis | rgb24x2 | half"]),
-    ('{"name": "M", "clips": [{"name": "a", "frames": "f"}]}', ["job.json", "'length'"]),
+    ('{"name": "M", "clips": [{"name": "a", "frames": "f"}]}', ["job.json:1", "clips[0].length: missing"]),
 ])
 def test_malformed_job(tmp_path, text, words):
     path = tmp_path / "job.json"
@@ -142,7 +142,7 @@ def test_folder_that_is_not_a_bundle_is_left_untouched(tmp_path):
     (out / "notes.txt").write_text("my work")
     result = bake(job(tmp_path), out)
     assert result.returncode == 1
-    assert "not a bundle" in result.stderr and "untouched" in result.stderr
+    assert "holds no bundle" in result.stderr and "untouched" in result.stderr
     assert os.listdir(out) == ["notes.txt"] and (out / "notes.txt").read_text() == "my work"
 
 
