@@ -5,9 +5,11 @@ waving, rgb24, atlas, so 5 rows a frame at maxWidth 2048) in a temporary
 folder, with the offline baker when it is built (.build/bin/gpuanim-bake) and
 else with the tests' spec encoder; then times the whole check and its parts:
 reading the reference OBJs (fast path, and trimesh for comparison), loading
-the maps, decoding, comparing, the spec rules, the diagnosis of a broken copy
-(its map converted as sRGB) and the report pictures. A benchmark, not a test:
-it prints figures and asserts nothing.
+the maps, decoding and comparing (a chunk of frames at a time, as the check
+does), the spec rules (the far-vertex rule apart), the diagnosis of a broken
+copy (its map converted as sRGB) and the report pictures. A benchmark, not a
+test: it prints figures and asserts nothing. For the check's peak memory see
+bench_check_memory.py.
 
 Usage::
 
@@ -34,7 +36,8 @@ from gpuanim.manifest import load_manifest  # noqa: E402
 from gpuanim.maps import load_maps  # noqa: E402
 from gpuanim.pictures import write_pictures  # noqa: E402
 from gpuanim.reference import _trimesh_vertices, load_reference  # noqa: E402
-from gpuanim.rules import manifest_rules, map_rules, reference_rules  # noqa: E402
+from gpuanim.rules import (ReferenceBounds, far_vertex_rules, manifest_rules,  # noqa: E402
+                           map_rules, reference_rules)
 from gpuanim.testdata import write_obj  # noqa: E402
 
 
@@ -98,13 +101,22 @@ def main(argv):
                              runs=1)
         def fresh():  # ClipData caches its decode: a new one for every run
             return [ClipData(m, maps, c, r) for c, r in zip(m.clips, refs)]
-        t_decode, _ = timed(lambda: [d.decoded for d in fresh()])
+
+        def bounds():
+            found = ReferenceBounds()
+            for r in refs:
+                found.add(r)
+            return found
+        # The check decodes a chunk of frames at a time: so does this.
+        t_decode, _ = timed(lambda: [part.decoded for d in fresh() for part in d.chunks()])
         t_compare = timed(lambda: [compare(d) for d in fresh()])[0] - t_decode
         t_rules, _ = timed(lambda: manifest_rules(m) + map_rules(m, maps) +
-                           reference_rules(m, refs))
+                           reference_rules(m, bounds()))
+        t_far, _ = timed(lambda: [far_vertex_rules(m, c, r) for c, r in zip(m.clips, refs)])
         rows += [("  load maps (PNG)", t_maps), ("  load reference OBJs (fast path)", t_ref),
                  ("  decode", t_decode), ("  compare (after decode)", t_compare),
-                 ("  spec rules", t_rules),
+                 ("  spec rules (bounds from the frames)", t_rules),
+                 ("  far-vertex rule", t_far),
                  ("reference OBJs through trimesh instead", t_trimesh)]
         broken = work / "srgb"
         shutil.copytree(bundle, broken)

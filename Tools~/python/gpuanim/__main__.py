@@ -16,12 +16,14 @@ Usage examples::
     python -m gpuanim out/Fox              # without the installed script
 
 Exit status: 0 every bundle passes, 1 some bundle fails a check, 2 some input
-cannot be used (one line on stderr naming the file) or the command line is
-wrong.
+cannot be used (one line on stderr naming the file), the report cannot be
+written, or the command line is wrong. GPUANIM_DEBUG=1 shows the traceback of
+an unexpected error instead of its one line.
 """
 
 import argparse
 import json
+import os
 import sys
 
 EXIT_PASS, EXIT_FAIL, EXIT_UNUSABLE = 0, 1, 2
@@ -44,28 +46,48 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
-    # Heavy imports (numpy, Pillow, trimesh) only once the arguments are good.
+    try:
+        return _run(args)
+    except KeyboardInterrupt:
+        print("gpuanim-check: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        # The reader of stdout went away (`| head`): nothing more to say to it.
+        _silence_stdout()
+        return EXIT_UNUSABLE
+    except Exception as e:  # a last resort: every bundle is guarded on its own
+        if _debug():
+            raise
+        _error(f"{' '.join(args.bundles)}: {_what_happened(e)}")
+        return EXIT_UNUSABLE
+
+
+def _run(args) -> int:
+    # Heavy imports (numpy, Pillow) only once the arguments are good.
     from pathlib import Path
 
     from . import __version__
-    from .check import check_bundle
     from .discover import find_bundles
     from .errors import BundleError
-    from .report import format_table, report_dict
 
     results, used = [], set()
     report_root = Path(args.report) if args.report else None
+    report_error = None  # the first error writing the report; later pictures are skipped
     if report_root is not None:
+        from .reportdir import check_report_folder
+        refused = check_report_folder(report_root)
+        if refused is not None:
+            _error(str(refused))
+            return EXIT_UNUSABLE
         try:
             report_root.mkdir(parents=True, exist_ok=True)
         except OSError as e:
-            print(f"gpuanim-check: error: {report_root}: cannot write the report here "
-                  f"({e.strerror or e})", file=sys.stderr)
+            _error(f"{report_root}: cannot write the report here ({e.strerror or e})")
             return EXIT_UNUSABLE
 
     def unusable(path, error: BundleError):
-        print(f"gpuanim-check: error: {error}", file=sys.stderr)
-        results.append({"path": str(path), "status": "unusable", "error": str(error),
+        _error(str(error))
+        results.append({"path": str(path), "status": "unusable", "error": _one_line(error),
                         "file": str(error.path)})
 
     for argument in args.bundles:
@@ -74,43 +96,139 @@ def main(argv=None) -> int:
         except BundleError as e:
             unusable(argument, e)
             continue
+        except Exception as e:
+            if _debug():
+                raise
+            unusable(argument, _unexpected(argument, e))
+            continue
         for bundle in bundles:
             try:
-                report = check_bundle(bundle)
+                result, report, text = _check(bundle, args)
             except BundleError as e:
                 unusable(bundle, e)
                 continue
-            result = report_dict(report)
-            if report_root is not None:
-                result["pictures"] = _pictures(report, report_root, used)
-            results.append(result)
-            if args.json:
+            except Exception as e:  # a bug, memory, a disk: this bundle is unusable
+                if _debug():
+                    raise
+                unusable(bundle, _unexpected(bundle, e))
                 continue
-            if args.quiet and report.passed:
-                print(f"PASS {report.manifest.name} ({report.path})")
-            else:
-                print(format_table(report))
-                print()
+            if report_root is not None and report_error is None:
+                try:
+                    result["pictures"] = _pictures(report, report_root, used)
+                except Exception as e:
+                    if _debug():
+                        raise
+                    report_error = _report_failed(report_root, e)
+            del report  # before the next bundle is loaded: one bundle's arrays at a time
+            results.append(result)
+            if text is not None:
+                print(text)
 
     counts = {s: sum(r["status"] == s for r in results) for s in ("passed", "failed", "unusable")}
     summary = (f"{len(results)} bundle{'' if len(results) == 1 else 's'}: "
                f"{counts['passed']} passed, {counts['failed']} failed, "
                f"{counts['unusable']} unusable")
+    index = None
     if report_root is not None:
         from .reportdir import write_index
-        index = write_index(report_root, results, summary)
+        try:
+            index = write_index(report_root, results, summary)
+        except Exception as e:
+            if _debug():
+                raise
+            error = _report_failed(report_root / "index.html", e, quiet=report_error is not None)
+            report_error = report_error or error
     if args.json:
         document = {"tool": "gpuanim-check", "version": __version__,
-                    "passed": counts["passed"] == len(results), "summary": counts,
-                    "bundles": results}
+                    "passed": counts["passed"] == len(results) and report_error is None,
+                    "summary": counts, "bundles": results}
+        if report_error is not None:
+            document["reportError"] = report_error
         print(json.dumps(document, indent=1))
     else:
-        if report_root is not None:
+        if index is not None and report_error is None:
             print(f"report: {index}")
-        print(summary)
-    if counts["unusable"]:
+        print(summary + ("; the report could not be written" if report_error else ""))
+    if counts["unusable"] or report_error is not None:
         return EXIT_UNUSABLE
     return EXIT_FAIL if counts["failed"] else EXIT_PASS
+
+
+def _check(bundle, args):
+    """(result dict, report, text to print or None) of one bundle."""
+    from .check import check_bundle
+    from .report import format_table, report_dict
+
+    report = check_bundle(bundle)
+    result = report_dict(report)
+    if args.json:
+        text = None
+    elif args.quiet and report.passed:
+        text = f"PASS {report.manifest.name} ({report.path})"
+    else:
+        text = format_table(report) + "\n"
+    return result, report, text
+
+
+def _debug() -> bool:
+    """GPUANIM_DEBUG=1: let an unexpected error raise, with its traceback."""
+    return os.environ.get("GPUANIM_DEBUG", "") not in ("", "0")
+
+
+def _one_line(text) -> str:
+    return " ".join(str(text).split("\n")).replace("\r", " ")
+
+
+def _error(line: str) -> None:
+    print(f"gpuanim-check: error: {_one_line(line)}", file=sys.stderr)
+
+
+def _what_happened(e: BaseException) -> str:
+    """What an unexpected exception means, and what to do: one sentence."""
+    if isinstance(e, MemoryError):
+        return ("ran out of memory; close other programs, or check the bundles one at a "
+                "time on a machine with more memory")
+    if isinstance(e, RecursionError):
+        return "nested too deeply to check (RecursionError); re-export the bundle"
+    if isinstance(e, OSError):
+        return (f"cannot read or write a file ({e.strerror or e}); check the files' "
+                "permissions and the disk")
+    text = str(e)
+    if len(text) > 200:
+        text = text[:200] + "..."
+    return (f"the check stopped on an unexpected error ({type(e).__name__}: {text}); this is "
+            "a bug in gpuanim-check: please report it with the bundle (GPUANIM_DEBUG=1 shows "
+            "the traceback)")
+
+
+def _unexpected(path, e: Exception):
+    """A BundleError for an exception that escaped the checks of one bundle."""
+    from .errors import BundleError
+
+    if isinstance(e, OSError) and e.filename:
+        return BundleError(e.filename, _what_happened(e))
+    return BundleError(path, _what_happened(e))
+
+
+def _report_failed(path, e: Exception, quiet: bool = False) -> str:
+    """Print (unless quiet) and return the one line for an error writing the report."""
+    if isinstance(e, OSError):
+        where = e.filename or path
+        line = (f"{where}: cannot write the report ({e.strerror or e}); free some disk space "
+                "or choose another --report folder (the check itself went on)")
+    else:
+        line = f"{path}: the report could not be drawn: {_what_happened(e)}"
+    if not quiet:
+        _error(line)
+    return _one_line(line)
+
+
+def _silence_stdout() -> None:
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def _pictures(report, root, used):

@@ -81,10 +81,13 @@ def half_texel(bundle: BundleData, data: ClipData) -> List[Trial]:
     file's byte).
     """
     m = bundle.manifest
-    ideal = bundle.ideal_units(data)
-    height, width = ideal.shape[:2]
+    height, width = m.maps[data.clip.map].height, m.maps[data.clip.map].width
     y, x = data.address
     x = np.broadcast_to(x[None, :], y.shape)
+    # Only the rows the taps read: the clip's own and the ones beside them.
+    rows = np.unique(np.concatenate([y.ravel(), np.clip(y - 1, 0, height - 1).ravel(),
+                                     np.clip(y + 1, 0, height - 1).ravel()]))
+    ideal = bundle.ideal_rows(data, rows)
     rounding = stored_units(m, [np.full(3, 0.5)] * len(data.texels)) * (
         1.0 if m.precision == "half" else np.asarray(m.scale))
     trials = []
@@ -93,7 +96,7 @@ def half_texel(bundle: BundleData, data: ClipData) -> List[Trial]:
             continue
         xs = [x] + ([np.clip(x + dx, 0, width - 1)] if dx else [])
         ys = [y] + ([np.clip(y + dy, 0, height - 1)] if dy else [])
-        taps = [ideal[b, a] for b in ys for a in xs]
+        taps = [ideal[np.searchsorted(rows, b), a] for b in ys for a in xs]
         model = to_positions(m, np.mean(taps, axis=0))
         if m.precision == "half":
             bound = 2.0 * quantization_bound(m, np.max(np.abs(taps), axis=0))

@@ -2,17 +2,17 @@
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, List, Tuple, Union
+from typing import Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
-from .clipdata import BundleData, ClipData
+from .clipdata import BundleData, ClipData, frames_per_chunk
 from .diagnose import Diagnosis, diagnose_clip
 from .findings import Finding
 from .manifest import Manifest, load_manifest
 from .maps import load_maps
 from .reference import load_reference
-from .rules import manifest_rules, map_rules, reference_rules
+from .rules import ReferenceBounds, far_vertex_rules, manifest_rules, map_rules, reference_rules
 
 # Frames of each clip kept for the report's silhouettes: the worst and these
 # evenly spaced ones.
@@ -51,6 +51,9 @@ class ClipReport:
         Largest error of each frame, in quantization steps.
     diagnoses : list of Diagnosis
         Causes that fit, best first; empty for a clip that passes.
+    worst_value : (float, float, float)
+        The worst component's decoded and reference values (model units) and
+        its error in steps.
     """
 
     name: str
@@ -66,6 +69,7 @@ class ClipReport:
     frame_mean_steps: np.ndarray = None
     frame_max_steps: np.ndarray = None
     diagnoses: List[Diagnosis] = field(default_factory=list)
+    worst_value: Optional[Tuple[float, float, float]] = None
 
 
 @dataclass
@@ -126,13 +130,22 @@ class BundleReport:
         return found
 
 
-def check_bundle(path: Union[str, Path]) -> BundleReport:
+def check_bundle(path: Union[str, Path], chunk_vertex_frames: int = None) -> BundleReport:
     """Check a bundle: spec rules, decode and compare every clip, diagnose failures.
+
+    One clip is held at a time: its reference frames (float32), loaded when
+    its turn comes, and the float64 decode of a chunk of its frames at most
+    ``chunk_vertex_frames`` vertex-frames large (`gpuanim.clipdata.CHUNK_VERTEX_FRAMES`).
+    Of the clips checked, what the report needs stays: the `ClipReport`, a
+    `Preview`, the running bounds, the end frames for later diagnoses, and the
+    texel map of steps.
 
     Parameters
     ----------
     path : str or Path
         The bundle folder, or its manifest.json.
+    chunk_vertex_frames : int, optional
+        The comparison's chunk size (the results do not depend on it).
 
     Returns
     -------
@@ -145,57 +158,107 @@ def check_bundle(path: Union[str, Path]) -> BundleReport:
     """
     manifest = load_manifest(path)
     maps = load_maps(manifest)
-    clips = [ClipData(manifest, maps, clip, load_reference(manifest, clip))
-             for clip in manifest.clips]
-    bundle = BundleData(manifest, maps, clips)
-    findings = manifest_rules(manifest) + map_rules(manifest, maps) + \
-        reference_rules(manifest, [c.reference for c in clips])
+    bundle = BundleData(manifest, maps)
+    findings = manifest_rules(manifest) + map_rules(manifest, maps)
+    bounds, far = ReferenceBounds(), []
     texel_steps = [np.full((m.height, m.width), np.nan, np.float32) for m in manifest.maps]
     reports, previews = [], []
-    for data in clips:
-        report = compare(data)
+    for clip in manifest.clips:
+        # Not float64: the reference holds float32 values (as load_reference returns them).
+        reference = np.asarray(load_reference(manifest, clip), np.float32)
+        data = ClipData(manifest, maps, clip, reference)
+        bounds.add(reference)
+        far += far_vertex_rules(manifest, clip, reference)
+        bundle.remember(data)
+        report = compare(data, chunk_vertex_frames, texel_steps[clip.map])
         if not report.passed:
             report.diagnoses = diagnose_clip(bundle, data)
-        y, x = data.address
-        texel_steps[data.clip.map][y, x[None, :]] = data.steps.max(axis=2)
         previews.append(_preview(data, report))
         reports.append(report)
-        data.release()
+        del data, reference  # before the next clip's reference is loaded
+    findings += reference_rules(manifest, bounds) + far
     return BundleReport(path=manifest.folder, manifest=manifest, clips=reports,
                         findings=findings, texel_steps=texel_steps, previews=previews,
                         maps=maps)
 
 
-def compare(data: ClipData) -> ClipReport:
-    """Compare one clip's decode with its reference.
+def compare(data: ClipData, chunk_vertex_frames: int = None,
+            texel_steps: np.ndarray = None) -> ClipReport:
+    """Compare one clip's decode with its reference, a chunk of frames at a time.
+
+    Every figure is the one the whole clip's arrays give at once, bit for bit:
+    maxima and the worst component are exact in any order, each frame's mean
+    lies within one chunk, and the mean error is summed in the order numpy
+    sums a (frames, vertexCount, 3) array over its first two axes (component
+    by component, frame after frame, vertex after vertex, in float64).
 
     Parameters
     ----------
     data : ClipData
+        The whole clip (`data.frames` every frame).
+    chunk_vertex_frames : int, optional
+        At most this many vertex-frames are decoded at a time
+        (`gpuanim.clipdata.CHUNK_VERTEX_FRAMES` by default).
+    texel_steps : (H, W) float32, optional
+        The clip's map set's texel map (`BundleReport.texel_steps`): the largest
+        error in steps over the axes of each of the clip's texels is written in.
 
     Returns
     -------
     report : ClipReport
     """
-    error, steps = data.error, data.steps
-    excess = error - data.compact_bound
-    worst = np.unravel_index(int(np.argmax(excess)), error.shape)
-    frame_max_steps = steps.max(axis=(1, 2))
+    vertices = data.manifest.vertex_count
+    size = frames_per_chunk(vertices, chunk_vertex_frames)
+    # Row 0 carries the running sum into the next chunk's sum, so that the sum
+    # runs on in one sequence: acc + e[0] + e[1] + ... as over the whole array.
+    buffer = np.empty((1 + min(size, data.clip.frames) * vertices, 3))
+    total = np.zeros(3)
+    max_error = np.full(3, -np.inf)
+    bound = -np.inf
+    worst, worst_excess, worst_value = (0, 0, 0), -np.inf, None
+    frame_max_error, frame_max_steps, frame_mean_steps = [], [], []
+    for part in data.chunks(chunk_vertex_frames):
+        count = len(part.frames) * vertices
+        error = part.error_into(buffer[1:1 + count].reshape(part.reference.shape))
+        buffer[0] = total
+        total = buffer[:1 + count].sum(axis=0)
+        steps = part.steps
+        excess = error - part.compact_bound
+        at = int(np.argmax(excess))
+        if excess.flat[at] > worst_excess:  # the first of equal ones, as argmax
+            worst_excess = excess.flat[at]
+            f, v, a = np.unravel_index(at, error.shape)
+            worst = (int(part.frames[f]), int(v), int(a))
+            worst_value = (float(part.decoded.flat[at]), float(part.reference.flat[at]),
+                           float(steps.flat[at]))
+        # Maxima are exact in any order; taken axis by axis they are faster.
+        max_error = np.maximum(max_error, [error[..., a].max() for a in range(3)])
+        bound = max(bound, float(part.compact_bound.max()))
+        frame_max_error.append(error.max(axis=(1, 2)))
+        frame_max_steps.append(steps.max(axis=(1, 2)))
+        frame_mean_steps.append(steps.mean(axis=(1, 2)))
+        if texel_steps is not None:
+            y, x = part.address
+            texel_steps[y, x[None, :]] = np.maximum(np.maximum(steps[..., 0], steps[..., 1]),
+                                                    steps[..., 2])
+        del part, error, excess, steps
+    frame_max_steps = np.concatenate(frame_max_steps)
     return ClipReport(
-        name=data.clip.name, frames=error.shape[0],
-        max_error=error.max(axis=(0, 1)), mean_error=error.mean(axis=(0, 1)),
-        max_steps=float(frame_max_steps.max()), bound=float(data.compact_bound.max()),
-        allowance=data.allowance, passed=bool(excess[worst] <= data.allowance),
-        frame_max_error=error.max(axis=(1, 2)), worst=tuple(int(i) for i in worst),
-        frame_mean_steps=steps.mean(axis=(1, 2)), frame_max_steps=frame_max_steps)
+        name=data.clip.name, frames=data.clip.frames,
+        max_error=max_error, mean_error=total / (data.clip.frames * vertices),
+        max_steps=float(frame_max_steps.max()), bound=bound,
+        allowance=data.allowance, passed=bool(worst_excess <= data.allowance),
+        frame_max_error=np.concatenate(frame_max_error), worst=worst,
+        frame_mean_steps=np.concatenate(frame_mean_steps), frame_max_steps=frame_max_steps,
+        worst_value=worst_value)
 
 
 def _preview(data: ClipData, report: ClipReport) -> Preview:
     frames = report.frames
     chosen = set(np.linspace(0, frames - 1, min(frames, PREVIEW_FRAMES)).astype(int).tolist())
     chosen.add(int(np.argmax(report.frame_max_steps)))
-    chosen = np.array(sorted(chosen))
-    over = np.any(data.error[chosen] > data.bound[chosen] + data.allowance, axis=2)
-    return Preview(clip=report.name, frames=chosen, decoded=data.decoded[chosen].copy(),
-                   reference=data.reference[chosen].copy(),
-                   steps=report.frame_max_steps[chosen], over=over)
+    part = data.part(np.array(sorted(chosen)))
+    over = np.any(part.error > part.bound + part.allowance, axis=2)
+    return Preview(clip=report.name, frames=part.frames, decoded=part.decoded,
+                   reference=part.reference, steps=report.frame_max_steps[part.frames],
+                   over=over)

@@ -1,17 +1,38 @@
-"""One clip's arrays, decoded on demand: what the comparison and the diagnoses read."""
+"""One clip's arrays, decoded on demand: what the comparison and the diagnoses read.
+
+Memory: a check holds one clip's reference frames at a time, as loaded (float32,
+12 bytes a vertex-frame). What is decoded is float64 and is made for a *part* of
+the clip only (`ClipData.part`): runs of frames for the comparison
+(`ClipData.chunks`), a sample of frames for a diagnosis (`ClipData.sampled`), a
+few frames for the report's previews. Of the other clips, `BundleData` keeps
+their first and last frames, which is all a diagnosis reads of them.
+"""
 
 from functools import cached_property
-from typing import List, Sequence, Tuple
+from typing import Dict, Iterator, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from .decode import (clip_texels, noise_allowance, quantization_bound, stored_units,
                      texel_address, to_positions, to_units)
-from .manifest import Clip, Manifest
+from .errors import BundleError
+from .manifest import Clip, Manifest, bundle_path, relative_field
+from .reference import frame_file_name, load_obj_vertices
+
+# The comparison decodes at most this many vertex-frames at a time (whole
+# frames, at least one): with about six float64 (frames, vertexCount, 3) arrays
+# alive, some 75 MB, whatever the clip's length.
+CHUNK_VERTEX_FRAMES = 1 << 19
+
+
+def frames_per_chunk(vertex_count: int, vertex_frames: int = None) -> int:
+    """Frames in one chunk of at most ``vertex_frames`` vertex-frames (at least 1)."""
+    budget = CHUNK_VERTEX_FRAMES if vertex_frames is None else vertex_frames
+    return max(1, budget // max(vertex_count, 1))
 
 
 class ClipData:
-    """A clip of a loaded bundle: its reference frames and, on first use, its decode.
+    """A clip of a loaded bundle: its reference frames and, on first use, their decode.
 
     Parameters
     ----------
@@ -19,39 +40,66 @@ class ClipData:
     maps : sequence of tuple of ndarray
         Every map set, as `gpuanim.maps.load_maps` returns.
     clip : Clip
-    reference : (frames, vertexCount, 3) float64
+    reference : (k, vertexCount, 3) float
+        The reference frames this holds: the whole clip (as loaded, float32)
+        or, for a part, its frames (float64).
+    frames : (k,) int, optional
+        Which of the clip's frames ``reference`` holds; every frame by default.
+    full_reference : (frames, vertexCount, 3) float, optional
+        The whole clip's reference frames; ``reference`` by default.
+
+    The decoded arrays (`texels`, `units`, `decoded`, `error`, `steps`, ...)
+    are (k, vertexCount, 3) float64 of the frames held: ask them of a part
+    (`part`, `chunks`, `sampled`), not of a whole long clip.
     """
 
     def __init__(self, manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
-                 clip: Clip, reference: np.ndarray):
+                 clip: Clip, reference: np.ndarray, frames: np.ndarray = None,
+                 full_reference: np.ndarray = None):
         self.manifest, self.maps, self.clip, self.reference = manifest, maps, clip, reference
         self.allowance = noise_allowance(manifest)
-        # Which of the clip's frames these arrays hold, and the whole clip's reference.
-        self.frames = np.arange(len(reference))
-        self.full_reference = reference
+        self.frames = np.arange(len(reference)) if frames is None else np.asarray(frames)
+        self.full_reference = reference if full_reference is None else full_reference
+
+    def part(self, frames: np.ndarray) -> "ClipData":
+        """The same clip with only ``frames`` (indices into the clip), reference as float64."""
+        frames = np.asarray(frames, dtype=np.intp)
+        reference = _take(self.full_reference, frames).astype(np.float64)
+        return ClipData(self.manifest, self.maps, self.clip, reference, frames,
+                        self.full_reference)
+
+    def chunks(self, vertex_frames: int = None) -> Iterator["ClipData"]:
+        """The clip's frames in order, as parts of at most ``vertex_frames`` vertex-frames
+        (`CHUNK_VERTEX_FRAMES` by default; at least one frame each)."""
+        size = frames_per_chunk(self.manifest.vertex_count, vertex_frames)
+        total = len(self.full_reference)
+        for start in range(0, total, size):
+            yield self.part(np.arange(start, min(start + size, total)))
 
     def sampled(self, vertex_frames: int) -> "ClipData":
-        """The same clip with at most ``vertex_frames / vertexCount`` frames (at least 2),
-        evenly spaced; itself when it is small enough."""
+        """A part with at most ``vertex_frames / vertexCount`` of the frames held (at least
+        2), evenly spaced; all of them when they are few enough."""
         count = max(2, vertex_frames // max(self.manifest.vertex_count, 1))
         if count >= len(self.frames):
-            return self
+            return self.part(self.frames)
         pick = np.unique(np.linspace(0, len(self.frames) - 1, count).astype(int))
-        part = ClipData(self.manifest, self.maps, self.clip, self.reference[pick])
-        part.frames, part.full_reference = self.frames[pick], self.full_reference
-        return part
+        return self.part(self.frames[pick])
 
     @cached_property
     def address(self) -> Tuple[np.ndarray, np.ndarray]:
         """``(y, x)``: (frames, vertexCount) rows and (vertexCount,) columns."""
-        y, x = texel_address(self.manifest, self.clip)
-        return y[self.frames], x
+        return texel_address(self.manifest, self.clip, self.frames)
 
     @cached_property
     def texels(self) -> List[np.ndarray]:
         """(frames, vertexCount, 3) float64 per map file: bytes, or half values."""
-        whole = len(self.frames) == self.clip.frames
-        return clip_texels(self.manifest, self.maps, self.clip, None if whole else self.frames)
+        if len(self.frames) == self.clip.frames and _is_run(self.frames):
+            frames = None
+        elif _is_run(self.frames):
+            frames = slice(int(self.frames[0]), int(self.frames[-1]) + 1)
+        else:
+            frames = self.frames
+        return clip_texels(self.manifest, self.maps, self.clip, frames)
 
     @cached_property
     def units(self) -> np.ndarray:
@@ -66,9 +114,15 @@ class ClipData:
     @cached_property
     def error(self) -> np.ndarray:
         """(frames, vertexCount, 3) float64: ``|decoded - reference|``, NaN as infinity."""
-        error = np.abs(self.decoded - self.reference)
-        error[np.isnan(error)] = np.inf  # a NaN texel is as wrong as can be
-        return error
+        return self.error_into(np.empty(self.reference.shape))
+
+    def error_into(self, out: np.ndarray) -> np.ndarray:
+        """Compute `error` into ``out`` (float64, of its shape) and keep it as `error`."""
+        np.subtract(self.decoded, self.reference, out=out)
+        np.abs(out, out=out)
+        out[np.isnan(out)] = np.inf  # a NaN texel is as wrong as can be
+        self.__dict__["error"] = out
+        return out
 
     @cached_property
     def compact_bound(self) -> np.ndarray:
@@ -114,41 +168,109 @@ class ClipData:
 
 
 class BundleData:
-    """Every clip of a loaded bundle, and the map-wide arrays diagnoses share.
+    """What diagnoses read of a bundle beyond the failing clip: the manifest, the maps
+    and the first and last reference frames of every clip.
+
+    The check hands it each clip as it loads it (`remember`); the end frames of a
+    clip not loaded yet are read from its first and last OBJ files when a
+    diagnosis asks for them (`end_frames`).
 
     Parameters
     ----------
     manifest : Manifest
     maps : sequence of tuple of ndarray
-    clips : list of ClipData
-        In clip-table order.
     """
 
-    def __init__(self, manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
-                 clips: List[ClipData]):
-        self.manifest, self.maps, self.clips = manifest, maps, clips
+    def __init__(self, manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]]):
+        self.manifest, self.maps = manifest, maps
+        self._ends: Dict[str, Optional[np.ndarray]] = {}
 
-    def ideal_units(self, around: ClipData) -> np.ndarray:
-        """(H, W, 3) float64: the map set of a clip as an exact encoder would store it.
+    def remember(self, data: ClipData) -> None:
+        """Keep the first and last frames of a loaded clip (copies, float32)."""
+        last = data.clip.frames - 1
+        self._ends[data.clip.name] = np.array(data.full_reference[[0, last]], np.float32)
+
+    def end_frames(self, clip: Clip) -> Optional[np.ndarray]:
+        """(2, vertexCount, 3) float32: a clip's first and last reference frames.
+
+        None when they cannot be read: the clip is not loaded yet and its files
+        are faulty; loading it will then refuse the bundle with the reason.
+        """
+        if clip.name not in self._ends:
+            self._ends[clip.name] = self._read_ends(clip)
+        return self._ends[clip.name]
+
+    def _read_ends(self, clip: Clip) -> Optional[np.ndarray]:
+        frames = []
+        for f in (0, clip.frames - 1):
+            relative = f"{clip.reference.rstrip('/')}/{frame_file_name(f)}"
+            try:  # a file that leads out of the bundle is not read
+                path = bundle_path(self.manifest, relative, relative_field(self.manifest, clip))
+                vertices = load_obj_vertices(path)
+            except (BundleError, OSError):
+                return None
+            if vertices.shape != (self.manifest.vertex_count, 3):
+                return None
+            frames.append(vertices)
+        return np.array(frames, np.float32)
+
+    def ideal_rows(self, around: ClipData, rows: np.ndarray) -> np.ndarray:
+        """(len(rows), W, 3) float64: rows of a clip's map set as an exact encoder stores them.
 
         The reference frames' unrounded stored values (`to_units`) at their
-        texels, padding texels 0 as the spec has them; filled only where a
-        texel of ``around`` (its frames, sampled or not) or a neighbour of one
-        can be: those frames and the ones beside them, and the end frames of
-        the clips it shares the map with. Elsewhere 0.
+        texels, padding texels 0 as the spec has them; filled only where a texel
+        of ``around`` (its frames, sampled or not) or a neighbour of one can be:
+        those frames and the ones beside them, and the end frames of the clips
+        it shares the map with. Elsewhere 0.
+
+        Parameters
+        ----------
+        around : ClipData
+        rows : (r,) int
+            Sorted, unique texel rows of the clip's map set.
         """
         index = around.clip.map
-        map_set = self.manifest.maps[index]
-        ideal = np.zeros((map_set.height, map_set.width, 3))
-        for data in self.clips:
-            if data.clip.map != index:
+        rows = np.asarray(rows)
+        ideal = np.zeros((len(rows), self.manifest.maps[index].width, 3))
+        for clip in self.manifest.clips:
+            if clip.map != index:
                 continue
-            last = data.clip.frames - 1
-            if data.clip == around.clip:
+            last = clip.frames - 1
+            if clip.name == around.clip.name:
                 frames = np.concatenate([around.frames - 1, around.frames, around.frames + 1])
+                frames = np.unique(np.clip(frames, 0, last))
             else:
-                frames = np.array([0, last])
-            frames = np.unique(np.clip(frames, 0, last))
-            y, x = texel_address(self.manifest, data.clip)
-            ideal[y[frames], x[None, :]] = to_units(self.manifest, data.full_reference[frames])
+                frames = np.unique([0, last])
+                # Only a clip whose end frames hold one of the rows is read.
+                starts = clip.first_row + frames * clip.rows_per_frame
+                if not np.any(np.searchsorted(rows, starts + clip.rows_per_frame) >
+                              np.searchsorted(rows, starts)):
+                    continue
+            y, x = texel_address(self.manifest, clip, frames)
+            at = np.minimum(np.searchsorted(rows, y), len(rows) - 1)
+            kept = rows[at] == y
+            if not kept.any():
+                continue
+            if clip.name == around.clip.name:
+                positions = around.full_reference[frames]
+            else:
+                ends = self.end_frames(clip)
+                if ends is None:
+                    continue
+                positions = ends[:len(frames)] if last == 0 else ends
+            units = to_units(self.manifest, positions)
+            ideal[at[kept], np.broadcast_to(x, y.shape)[kept]] = units[kept]
         return ideal
+
+
+def _is_run(frames: np.ndarray) -> bool:
+    """The frames are consecutive and ascending."""
+    return len(frames) > 0 and int(frames[-1]) - int(frames[0]) == len(frames) - 1 and \
+        bool(np.all(np.diff(frames) == 1))
+
+
+def _take(values: np.ndarray, frames: np.ndarray) -> np.ndarray:
+    """``values[frames]``, as a slice (no index copy) when the frames are a run."""
+    if _is_run(frames):
+        return values[int(frames[0]):int(frames[-1]) + 1]
+    return values[frames]

@@ -16,8 +16,14 @@ HALF_MANTISSA_BITS = 10
 HALF_MIN_NORMAL_EXP = -14
 
 
-def texel_address(manifest: Manifest, clip: Clip) -> Tuple[np.ndarray, np.ndarray]:
+def texel_address(manifest: Manifest, clip: Clip,
+                  frames: np.ndarray = None) -> Tuple[np.ndarray, np.ndarray]:
     """The texel of every vertex of every frame of a clip.
+
+    Parameters
+    ----------
+    frames : (k,) int, optional
+        Only these frames of the clip (every frame by default).
 
     Returns
     -------
@@ -28,7 +34,7 @@ def texel_address(manifest: Manifest, clip: Clip) -> Tuple[np.ndarray, np.ndarra
     """
     width = manifest.maps[clip.map].width
     vertex = np.arange(manifest.vertex_count)
-    frame = np.arange(clip.frames)
+    frame = np.arange(clip.frames) if frames is None else np.asarray(frames)
     y = clip.first_row + frame[:, None] * clip.rows_per_frame + (vertex // width)[None, :]
     return y, vertex % width
 
@@ -62,7 +68,7 @@ def clip_texels(manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
 
     Parameters
     ----------
-    frames : (k,) int, optional
+    frames : (k,) int or slice, optional
         Only these frames of the clip.
 
     Returns
@@ -71,14 +77,15 @@ def clip_texels(manifest: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
         Stored bytes (0..255) for RGB24 files, values for RGBAHalf.
     """
     width = manifest.maps[clip.map].width
-    rows = clip.first_row + np.arange(clip.frames * clip.rows_per_frame)
+    end = clip.first_row + clip.frames * clip.rows_per_frame
     texels = []
     for m in maps[clip.map]:
-        block = m[clip.first_row:rows[-1] + 1, :, :3]
-        block = block.reshape(clip.frames, clip.rows_per_frame * width, 3)
-        block = block[:, :manifest.vertex_count] if frames is None else \
-            block[frames, :manifest.vertex_count]
-        texels.append(block.astype(np.float64))
+        # Whole rows first (a view of a loaded map), channels last: slicing the
+        # channels of an RGBA map first would copy the clip's every texel.
+        block = m[clip.first_row:end].reshape(clip.frames, clip.rows_per_frame * width, -1)
+        if frames is not None:
+            block = block[frames]
+        texels.append(block[:, :manifest.vertex_count, :3].astype(np.float64))
     return texels
 
 

@@ -9,6 +9,11 @@ the error left is within the bound the fix leaves for nearly every component
 that, one that cuts the RMS error `POSSIBLE_GAIN` times is a *possible* cause
 if it also brings half the failing components within (`POSSIBLE_SHARE`). The
 error size alone names nothing.
+
+Memory: a diagnosis decodes a sample of the failing clip's frames
+(`DIAGNOSIS_VERTEX_FRAMES`) and reads that clip's whole reference (float32, as
+the check holds it); of the other clips only their first and last frames
+(`gpuanim.clipdata.BundleData`).
 """
 
 from dataclasses import dataclass, field

@@ -22,7 +22,8 @@ def find_bundles(argument: Union[str, Path]) -> List[Path]:
         A folder holds no bundle at any depth.
     """
     path = Path(argument)
-    if not path.is_dir() or (path / "manifest.json").is_file():
+    # A manifest.json that is not a file (a folder) is the bundle's to report.
+    if not path.is_dir() or os.path.lexists(path / "manifest.json"):
         return [path]
     found = []
     for folder, subfolders, files in os.walk(path):

@@ -6,9 +6,8 @@ without further checks. See Documentation~/bundle-format.md.
 """
 
 import json
-import os
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePosixPath, PureWindowsPath
 from typing import Any, Dict, Tuple, Union
 
 from ._fields import Fields
@@ -83,6 +82,55 @@ def manifest_path(bundle: Union[str, Path]) -> Path:
     return bundle if bundle.suffix == ".json" else bundle / "manifest.json"
 
 
+def relative_field(manifest: Manifest, item: Union[Clip, MapSet], file: int = 0) -> str:
+    """The manifest field that holds a clip's reference folder or a map set's file."""
+    if isinstance(item, Clip):
+        return f"clips[{manifest.clips.index(item)}].reference"
+    return f"maps[{manifest.maps.index(item)}].files[{file}]"
+
+
+def bundle_path(manifest: Manifest, relative: str, field: str) -> Path:
+    """A path of the manifest, in the bundle folder, that stays inside it.
+
+    The manifest loader has already refused absolute paths and ``..``; this
+    follows links (the file, or a folder on the way) and refuses a path whose
+    target lies outside the bundle folder (the resolved one). A link that
+    stays inside is fine.
+
+    Parameters
+    ----------
+    manifest : Manifest
+    relative : str
+        The path as the manifest has it (for a reference frame: the clip's
+        reference folder, "/", the frame's file name).
+    field : str
+        The manifest field it comes from, e.g. ``clips[1].reference``.
+
+    Returns
+    -------
+    path : Path
+        ``manifest.folder / relative``, unresolved (the path a message names).
+
+    Raises
+    ------
+    BundleError
+        The path leads out of the bundle folder, or its links cannot be followed.
+    """
+    path = manifest.folder / relative
+    try:
+        root = manifest.folder.resolve()
+        target = path.resolve()
+    except (OSError, RuntimeError, ValueError) as e:  # a link loop: RuntimeError before 3.13
+        raise BundleError(path, f"{field} {json.dumps(relative)}: its links cannot be followed "
+                                f"({getattr(e, 'strerror', None) or e}); a bundle holds its own "
+                                "files: copy them in instead of linking") from None
+    if target != root and root not in target.parents:
+        raise BundleError(path, f"{field} {json.dumps(relative)} leads out of the bundle "
+                                f"folder through a link (to {target}); a bundle holds its own "
+                                "files: copy them in instead of linking")
+    return path
+
+
 def load_manifest(bundle: Union[str, Path]) -> Manifest:
     """Load and validate a bundle's manifest.json.
 
@@ -101,17 +149,39 @@ def load_manifest(bundle: Union[str, Path]) -> Manifest:
         The file is missing, is not valid JSON, or breaks the bundle format.
     """
     path = manifest_path(bundle)
+    given = Path(bundle)
+    if path != given and not given.exists() and not given.is_symlink():
+        raise BundleError(given, "does not exist; pass a bundle folder (the one that holds "
+                                 "manifest.json), its manifest.json, or a folder of bundles")
+    if path != given and given.exists() and not given.is_dir():
+        raise BundleError(given, "is a file, not a bundle; pass a bundle folder (the one that "
+                                 "holds manifest.json), its manifest.json, or a folder of "
+                                 "bundles")
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise BundleError(path, "no manifest.json here; is this a bundle folder?") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise BundleError(path, f"cannot read the manifest ({e})") from None
+    except IsADirectoryError:
+        raise BundleError(path, "is a folder, not a file; a bundle's manifest.json is the "
+                                "JSON file the bake writes") from None
+    except OSError as e:
+        raise BundleError(path, f"cannot read the manifest ({e.strerror or e}); check that "
+                                "it is readable") from None
+    except UnicodeDecodeError as e:
+        raise BundleError(path, f"cannot read the manifest ({e}); it must be UTF-8 "
+                                "text") from None
     try:
         document = json.loads(text)
     except json.JSONDecodeError as e:
         raise BundleError(path, f"not valid JSON (line {e.lineno} column {e.colno}: "
                                 f"{e.msg}); re-export the bundle") from None
+    except RecursionError:
+        raise BundleError(path, "nested too deeply to be a bundle manifest (arrays or "
+                                "objects inside each other beyond what the reader "
+                                "follows); re-export the bundle") from None
+    except ValueError as e:  # an integer of thousands of digits
+        raise BundleError(path, f"cannot be read as a manifest ({e}); re-export the "
+                                "bundle") from None
     return _parse(Fields(path, document))
 
 
@@ -180,21 +250,46 @@ def _map_set(fields: Fields, precision: str) -> MapSet:
                            f"precision {precision}" +
                            (" (high bytes first, then low bytes)" if count == 2 else "") +
                            f", not {json.dumps(files)}")
-    if any(os.path.isabs(f) for f in files):
-        raise fields.error(f"{fields.where}.files must be relative to the bundle folder")
-    return MapSet(name=fields.string("name"),
-                  width=fields.integer("width", 1, MAX_MAP_SIZE),
-                  height=fields.integer("height", 1, MAX_MAP_SIZE),
-                  texture_format=texture_format, files=tuple(files))
+    map_set = MapSet(name=fields.string("name"),
+                     width=fields.integer("width", 1, MAX_MAP_SIZE),
+                     height=fields.integer("height", 1, MAX_MAP_SIZE),
+                     texture_format=texture_format, files=tuple(files))
+    for i, f in enumerate(files):
+        _check_relative(fields, f"{fields.where}.files[{i}]", f)
+    return map_set
 
 
 def _clip(fields: Fields) -> Clip:
-    return Clip(name=fields.string("name"), map=fields.integer("map"),
+    clip = Clip(name=fields.string("name"), map=fields.integer("map"),
                 first_row=fields.integer("firstRow"),
                 frames=fields.integer("frames", minimum=1),
                 rows_per_frame=fields.integer("rowsPerFrame", minimum=1),
                 length=fields.number("length", positive=True),
                 loop=fields.boolean("loop"), reference=fields.string("reference"))
+    _check_relative(fields, fields.name("reference"), clip.reference)
+    return clip
+
+
+# Every path in the manifest is relative, with "/" between folders, and stays
+# in the bundle folder (bundle-format.md, "Reference frames"). Links are
+# followed where the files are opened (`bundle_path`).
+_STAY_INSIDE = ("paths in the manifest are relative to the bundle folder and stay inside "
+                "it; copy the files into the bundle")
+
+
+def _check_relative(fields: Fields, field: str, value: str) -> None:
+    quoted = json.dumps(value)
+    if PurePosixPath(value).is_absolute() or PureWindowsPath(value).drive:
+        raise fields.error(f"{field} is {quoted}, an absolute path; {_STAY_INSIDE}")
+    if "\0" in value:
+        raise fields.error(f"{field} is {quoted}, which holds a NUL character; it must be a "
+                           "file or folder name")
+    if "\\" in value:
+        raise fields.error(f"{field} is {quoted}, which holds a backslash; paths in the "
+                           "manifest use \"/\" between folders")
+    if ".." in value.split("/"):
+        raise fields.error(f"{field} is {quoted}, which goes up out of the bundle folder "
+                           f"(\"..\"); {_STAY_INSIDE}")
 
 
 def _check_clips(top: Fields, manifest: Manifest) -> None:

@@ -10,7 +10,7 @@ import numpy as np
 from PIL import Image
 
 from .errors import BundleError
-from .manifest import MAX_MAP_SIZE, Manifest, MapSet
+from .manifest import MAX_MAP_SIZE, Manifest, MapSet, bundle_path
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 PNG_COLOUR_TYPES = {0: "greyscale", 2: "RGB", 3: "palette", 4: "greyscale+alpha", 6: "RGBA"}
@@ -35,15 +35,23 @@ def load_maps(manifest: Manifest) -> List[Tuple[np.ndarray, ...]]:
     Raises
     ------
     BundleError
-        A file is missing, unreadable, of the wrong kind or of the wrong size.
+        A file is missing, unreadable, of the wrong kind or of the wrong size,
+        or leads out of the bundle folder through a link.
     """
+    for k, map_set in enumerate(manifest.maps):
+        for i, name in enumerate(map_set.files):
+            bundle_path(manifest, name, f"maps[{k}].files[{i}]")
     return [load_map_set(manifest.folder, m) for m in manifest.maps]
 
 
 def load_map_set(folder: Path, map_set: MapSet) -> Tuple[np.ndarray, ...]:
-    """Load the file(s) of one map set; see `load_maps`."""
+    """Load the file(s) of one map set; see `load_maps` (which checks that they are
+    inside the bundle folder)."""
     paths = [Path(folder) / name for name in map_set.files]
     for path in paths:
+        if path.is_dir():
+            raise BundleError(path, f"map file of \"{map_set.name}\" is a folder, not a "
+                                    "file; re-export the bundle")
         if not path.is_file():
             raise BundleError(path, f"map file of \"{map_set.name}\" is missing; "
                                     "re-export the bundle")
@@ -54,16 +62,21 @@ def load_map_set(folder: Path, map_set: MapSet) -> Tuple[np.ndarray, ...]:
 
 def _read_png(path: Path, map_set: MapSet) -> np.ndarray:
     """An 8-bit RGB(A) PNG as ``(H, W, 3) uint8``, rows flipped to texel order."""
-    with open(path, "rb") as f:
-        header = f.read(33)
+    try:
+        with open(path, "rb") as f:
+            header = f.read(33)
+    except OSError as e:
+        raise BundleError(path, f"cannot read this file ({e.strerror or e}); check that it "
+                                "is readable") from None
     # Signature, IHDR length and type, then width, height, bit depth, colour type.
     if len(header) < 33 or header[:8] != PNG_SIGNATURE or header[12:16] != b"IHDR":
         raise BundleError(path, "not a PNG file (bad signature or header); re-export the map")
     width, height, depth, colour = struct.unpack(">IIBB", header[16:26])
     if depth != 8 or colour not in (2, 6):
         kind = PNG_COLOUR_TYPES.get(colour, f"colour type {colour}")
-        raise BundleError(path, f"is a {depth}-bit {kind} PNG; maps must be 8-bit RGB or "
-                                "RGBA (colour type 2 or 6)")
+        article = "an" if str(depth).startswith("8") or depth in (11, 18) else "a"
+        raise BundleError(path, f"is {article} {depth}-bit {kind} PNG; maps must be 8-bit RGB "
+                                "or RGBA (colour type 2 or 6)")
     _check_size(path, (width, height), map_set)
     try:
         # verify() checks every chunk's CRC through IEND, which load() does not.

@@ -35,15 +35,29 @@ def write_pictures(report: BundleReport, folder: Path) -> List[Path]:
     written = []
     for clip in report.clips:
         path = folder / f"errors_{sanitize(clip.name)}.png"
-        error_plot(report, clip).save(path)
+        _save(error_plot(report, clip), path)
         written.append(path)
     for index, map_set in enumerate(report.manifest.maps):
         path = folder / f"heatmap_{sanitize(map_set.name)}.png"
-        heatmap(report, index).save(path)
+        _save(heatmap(report, index), path)
         written.append(path)
     path = folder / "silhouettes.png"
-    contact_sheet(report).save(path)
+    _save(contact_sheet(report), path)
     return written + [path]
+
+
+def _save(image: Image.Image, path: Path) -> None:
+    """Save a picture; an OSError (a full disk, ...) names the file it was writing."""
+    try:
+        image.save(path)
+    except OSError as e:
+        try:
+            path.unlink(missing_ok=True)  # not half a picture
+        except OSError:
+            pass
+        if e.filename:
+            raise
+        raise OSError(e.errno, e.strerror or str(e), str(path)) from e
 
 
 def error_plot(report: BundleReport, clip) -> Image.Image:

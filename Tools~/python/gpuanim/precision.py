@@ -124,7 +124,7 @@ def measure(report: BundleReport, manifest: Optional[Manifest] = None) -> Figure
         low = np.minimum(low, reference.min(axis=(0, 1)))
         high = np.maximum(high, reference.max(axis=(0, 1)))
         if index == 0:
-            length = float(np.ptp(reference[0], axis=0).max())
+            length = float(np.ptp(reference[0].astype(np.float64), axis=0).max())
     return Figures(asset=m.name, precision=m.precision, extent=float((high - low).max()),
                    max_error=float(max(np.max(c.max_error) for c in report.clips)),
                    mean_error=float(np.sum(frames * means) / np.sum(frames)),

@@ -2,12 +2,17 @@
 
 import math
 import os
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional
+
+import numpy as np
 
 from .check import BundleReport, ClipReport
 from .diagnose import CAUSES, Diagnosis
+from .errors import BundleError
 from .findings import Finding
 from .rules import RULES
+
+AXES = "xyz"
 
 COLUMNS = ("clip", "frames", "max error", "mean error", "max steps", "bound", "result", "cause")
 UNEXPLAINED = "no known cause"
@@ -36,6 +41,8 @@ def format_table(report: BundleReport) -> str:
     if failed_rules:
         summary += f"; spec rule(s) broken: {', '.join(failed_rules)}"
     lines.append(summary)
+    if report.clips:
+        lines.append("  " + _worst_line(report))
     likely = False
     for cause, found in report.causes().items():
         clips = ", ".join(name for name, _ in found)
@@ -48,7 +55,7 @@ def format_table(report: BundleReport) -> str:
     if unexplained:
         lines.append(f"  {UNEXPLAINED} fits clip(s) {', '.join(unexplained)}: none of "
                      f"{', '.join(CAUSES)} brings the error down; see the worst value "
-                     "(--json: worst) and the report pictures")
+                     "above and the report pictures")
     for f in report.findings:
         lines.append(f"  {'spec' if f.failed else 'note'} [{f.rule}] "
                      f"{_relative(f.path, report)}: {f.message}")
@@ -63,6 +70,79 @@ def _row(clip: ClipReport) -> List[str]:
     return [clip.name, str(clip.frames), f"{clip.max_error.max():.3e}",
             f"{clip.mean_error.mean():.3e}", f"{clip.max_steps:.3f}",
             f"{clip.bound:.3e}", "PASS" if clip.passed else "FAIL", cause]
+
+
+def _worst_line(report: BundleReport) -> str:
+    """Where the worst value of the bundle is: clip, frame, vertex, axis, values, file."""
+    failing = [i for i, c in enumerate(report.clips) if not c.passed]
+    candidates = failing or range(len(report.clips))
+    index = max(candidates, key=lambda i: report.clips[i].max_steps)
+    clip = report.clips[index]
+    w = worst_value(report, index)
+    where = (f"clip {clip.name}, frame {w['frame']}, vertex {w['vertex']}, "
+             f"axis {AXES[w['axis']]}")
+    if w["decoded"] is None:
+        values = "values not available"
+    else:
+        values = (f"decoded {w['decoded']:.7g} vs reference {w['reference']:.7g}, "
+                  f"error {w['steps']:.3g} steps")
+    label = "worst value" if failing else "largest error"
+    bound = " (the bound is 0.5)" if failing else ""
+    return f"{label}: {where}: {values}{bound}; {w['file']}"
+
+
+def worst_value(report: BundleReport, index: int) -> Dict[str, Any]:
+    """The worst component of a clip (`ClipReport.worst`) with its values.
+
+    Returns
+    -------
+    worst : dict
+        ``frame``, ``vertex``, ``axis`` (0..2); ``decoded`` and ``reference``
+        (model units) and ``steps`` (its error in quantization steps), None
+        where they cannot be had; ``file``, the reference frame, relative to
+        the bundle folder (``reference/<clip>/NNNN.obj``).
+    """
+    from .reference import frame_file_name
+
+    clip = report.clips[index]
+    entry = report.manifest.clips[index]
+    frame, vertex, axis = (int(i) for i in clip.worst)
+    relative = f"{entry.reference.rstrip('/')}/{frame_file_name(frame)}"
+    worst = {"frame": frame, "vertex": vertex, "axis": axis, "decoded": None,
+             "reference": None, "steps": None, "file": relative}
+    known = getattr(clip, "worst_value", None)  # (decoded, reference, steps), if the check kept it
+    values = tuple(known) if known is not None else _worst_values(report, index, relative)
+    if values is not None:
+        worst.update(zip(("decoded", "reference", "steps"), (float(v) for v in values)))
+    return worst
+
+
+def _worst_values(report: BundleReport, index: int, relative: str) -> Optional[tuple]:
+    """(decoded, reference, steps) of a clip's worst component, from the maps and the frame."""
+    from .decode import clip_texels, quantization_bound, stored_units, to_positions
+    from .reference import load_obj_vertices
+
+    m, clip, entry = report.manifest, report.clips[index], report.manifest.clips[index]
+    frame, vertex, axis = (int(i) for i in clip.worst)
+    if not report.maps:
+        return None
+    try:
+        reference = load_obj_vertices(m.folder / relative)[vertex].astype(np.float64)
+    except (BundleError, IndexError):  # the file changed since the check read it
+        return None
+    texels = [t[:, vertex:vertex + 1] for t in clip_texels(m, report.maps, entry,
+                                                          np.array([frame]))]
+    decoded = float(to_positions(m, stored_units(m, texels))[0, 0, axis])
+    bound = float(np.broadcast_to(quantization_bound(m, reference[None, None]), (1, 1, 3))
+                  [0, 0, axis])
+    error = abs(decoded - float(reference[axis]))
+    if math.isnan(error):
+        steps = math.inf
+    elif bound > 0:
+        steps = error / (2.0 * bound)
+    else:
+        steps = 0.0 if error <= clip.allowance else math.inf
+    return decoded, float(reference[axis]), steps
 
 
 def _worst(found) -> Diagnosis:
@@ -85,11 +165,14 @@ def report_dict(report: BundleReport) -> Dict[str, Any]:
         if checks[f.rule] != "fail":
             checks[f.rule] = f.severity
     checks["decode"] = "pass" if all(c.passed for c in report.clips) else "fail"
+    clips = [_clip_dict(c) for c in report.clips]
+    for i, clip in enumerate(clips):
+        clip["worst"] = _plain(worst_value(report, i))
     return {"path": str(report.path), "name": m.name, "precision": m.precision,
             "layout": m.layout, "vertexCount": m.vertex_count, "source": m.source,
             "status": "passed" if report.passed else "failed", "passed": report.passed,
             "checks": checks,
-            "clips": [_clip_dict(c) for c in report.clips],
+            "clips": clips,
             "diagnoses": [dict(_diagnosis_dict(_worst(found)), clips=[n for n, _ in found])
                           for found in report.causes().values()],
             "findings": [_finding_dict(f) for f in report.findings]}

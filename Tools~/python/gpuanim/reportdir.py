@@ -1,10 +1,46 @@
 """The --report folder: one sub-folder of pictures per bundle, and an index.html."""
 
 import html
+import os
+import re
 from pathlib import Path
-from typing import Any, Dict, List, Set
+from typing import Any, Dict, List, Optional, Set
 
+from .errors import BundleError
 from .rules import sanitize
+
+# Marks an index.html as ours: a re-run may replace it, a foreign one is refused.
+GENERATOR = "<meta name='generator' content='gpuanim-check'>"
+_MARK = re.compile(rb"""<meta\s+name=["']generator["']\s+content=["']gpuanim-check["']""")
+# How far into an index.html the mark is looked for.
+MARK_WITHIN = 4096
+
+
+def check_report_folder(root: Path) -> Optional[BundleError]:
+    """Why ``--report root`` must not be written, or None when it may.
+
+    A new folder, or an existing one without ``index.html``, or with an
+    ``index.html`` gpuanim-check wrote (it carries `GENERATOR`), may be
+    written; any other ``index.html`` is someone else's and is not replaced.
+    """
+    root = Path(root)
+    index = root / "index.html"
+    if not root.is_dir() or not os.path.lexists(index):
+        return None  # a new folder (or a file there, which mkdir reports)
+    advice = ("nothing was written; choose a new or empty --report folder, or remove the "
+              "file")
+    if index.is_symlink() or not index.is_file():
+        return BundleError(index, f"is not a gpuanim-check report page (it is a "
+                                  f"{'link' if index.is_symlink() else 'folder'}); {advice}")
+    try:
+        with open(index, "rb") as f:
+            head = f.read(MARK_WITHIN)
+    except OSError as e:
+        return BundleError(index, f"cannot be read ({e.strerror or e}) to tell whether "
+                                  f"gpuanim-check wrote it; {advice}")
+    if not _MARK.search(head):
+        return BundleError(index, f"was not written by gpuanim-check; {advice}")
+    return None
 
 
 def bundle_folder(root: Path, bundle: Path, used: Set[str]) -> Path:
@@ -29,7 +65,8 @@ def write_index(root: Path, bundles: List[Dict[str, Any]], summary: str) -> Path
         The command's summary line.
     """
     e = html.escape
-    parts = ["<!doctype html><meta charset='utf-8'><title>gpuanim-check report</title>",
+    parts = ["<!doctype html><meta charset='utf-8'>" + GENERATOR +
+             "<title>gpuanim-check report</title>",
              "<style>body{font:14px sans-serif;margin:20px}img{max-width:100%;border:1px solid "
              "#ccc;margin:4px 0}.pass{color:#14823c}.fail{color:#c81e1e}li{margin:3px 0}"
              "</style>", f"<h1>gpuanim-check</h1><p>{e(summary)}</p>"]
@@ -53,5 +90,16 @@ def write_index(root: Path, bundles: List[Dict[str, Any]], summary: str) -> Path
         parts.append("</ul>")
         parts += [f"<div><img src='{e(p)}' alt='{e(p)}'></div>" for p in b.get("pictures", [])]
     path = Path(root) / "index.html"
-    path.write_text("\n".join(parts) + "\n", encoding="utf-8")
+    # Through a temporary file: a failed write (a full disk) leaves the old page
+    # or none, never a half one that a re-run would take for someone else's.
+    partial = path.with_name(".index.html.partial")
+    try:
+        partial.write_text("\n".join(parts) + "\n", encoding="utf-8")
+        os.replace(partial, path)
+    except OSError as e:
+        try:
+            partial.unlink(missing_ok=True)
+        except OSError:
+            pass
+        raise OSError(e.errno, e.strerror or str(e), str(path)) from e
     return path

@@ -6,15 +6,18 @@ bundle that decodes and report, as `Finding`s, what breaks the spec anyway
 (``fail``: the check fails) or is worth a note (``note``).
 """
 
+import json
 import math
-import re
-from typing import Dict, List, Sequence, Tuple
+import unicodedata
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from .findings import FAIL, NOTE, Finding
-from .manifest import Manifest
+from .manifest import Clip, Manifest
 from .maps import png_chunks
+from .reference import frame_file_name
 from .tolerances import BOUNDS_RELATIVE
 
 RULES: Dict[str, str] = {
@@ -26,12 +29,19 @@ RULES: Dict[str, str] = {
     "half-alpha": "RGBAHalf texels a vertex uses have alpha 1",
     "file-names": "map and reference names follow the spec's naming (note only)",
     "frame-count": "a Unity-made clip has the Unity baker's power-of-two frame count (note only)",
+    "far-vertices": "no reference coordinate lies more than 100 sizes from its clip's middle "
+                    "(a note when settings.allowFarVertices is true)",
 }
 
 OFFLINE_TOOL = "gpuanim-bake"  # source.tool of the offline command; anything else: Unity-made
 COLOUR_CHUNKS = ("gAMA", "sRGB", "cHRM", "iCCP")
 MODE_TOKENS = {"rgb24": "RGB24", "rgb24-axis": "RGB24Axis", "rgb24x2": "RGB24x2",
                "half": "RGBAHalf"}
+# The spec's far-vertex rule: a coordinate more than this many sizes from its
+# axis's middle is far (bundle-format.md, "Far vertices"; FarVertices.Limit in C#).
+FAR_SIZES = 100.0
+# The far-vertex scan converts at most this many vertex-frames to float64 at a time.
+_FAR_CHUNK_VERTEX_FRAMES = 1 << 16
 
 
 def manifest_rules(m: Manifest) -> List[Finding]:
@@ -54,10 +64,29 @@ def map_rules(m: Manifest, maps: Sequence[Tuple[np.ndarray, ...]]) -> List[Findi
     return found
 
 
-def reference_rules(m: Manifest, references: Sequence[np.ndarray]) -> List[Finding]:
-    """The bounds against the reference frames of every clip."""
-    low = np.min([r.min(axis=(0, 1)) for r in references], axis=0)
-    high = np.max([r.max(axis=(0, 1)) for r in references], axis=0)
+class ReferenceBounds:
+    """The running bounds of the reference frames, clip after clip: all that the
+    ``bounds`` rule needs of them (`add` each clip's frames, then `reference_rules`)."""
+
+    def __init__(self):
+        self.low, self.high = np.full(3, np.inf), np.full(3, -np.inf)
+
+    def add(self, reference: np.ndarray) -> None:
+        """Widen the bounds by a clip's (frames, vertexCount, 3) reference frames."""
+        self.low = np.minimum(self.low, reference.min(axis=(0, 1)).astype(np.float64))
+        self.high = np.maximum(self.high, reference.max(axis=(0, 1)).astype(np.float64))
+
+
+def reference_rules(m: Manifest, bounds: ReferenceBounds) -> List[Finding]:
+    """The manifest's bounds against those of the reference frames of every clip.
+
+    Parameters
+    ----------
+    m : Manifest
+    bounds : ReferenceBounds
+        Every clip's reference frames added.
+    """
+    low, high = bounds.low, bounds.high
     tolerance = BOUNDS_RELATIVE * max(_magnitude(m), float(np.abs([low, high]).max()))
     found = []
     if np.any(low < np.array(m.bounds_min) - tolerance) or \
@@ -75,6 +104,115 @@ def reference_rules(m: Manifest, references: Sequence[np.ndarray]) -> List[Findi
     return found
 
 
+@dataclass
+class FarCoordinates:
+    """What the far-vertex rule finds in one clip's reference frames.
+
+    Attributes
+    ----------
+    middle : (3,) float64
+        Per axis, ``(Q1 + Q3) / 2`` of the clip's coordinates on that axis.
+    size : float
+        ``S``, the largest ``Q3 - Q1`` over the axes.
+    count : int
+        Far coordinates: more than `FAR_SIZES` x ``S`` from their axis's middle
+        (none when ``S`` is 0).
+    first : (int, int, int) or None
+        Frame, vertex and axis of the first far coordinate, in that order.
+    value : float
+        Its value (a float32 value); NaN when none is far.
+    largest : float
+        The largest distance from the middle over every coordinate, in sizes
+        (0 when ``S`` is 0).
+    """
+
+    middle: np.ndarray
+    size: float
+    count: int
+    first: Optional[Tuple[int, int, int]]
+    value: float
+    largest: float
+
+    @property
+    def sizes(self) -> float:
+        """How many sizes the first far coordinate is from its axis's middle."""
+        if self.first is None:
+            return 0.0
+        return abs(self.value - float(self.middle[self.first[2]])) / self.size
+
+
+def far_coordinates(reference: np.ndarray) -> FarCoordinates:
+    """The spec's far-vertex rule over one clip's reference frames.
+
+    For each axis, ``Q1`` and ``Q3`` are the coordinates of 0-based ranks
+    ``floor((n - 1) / 4)`` and ``floor(3 (n - 1) / 4)`` of the clip's ``n``
+    sorted coordinates on it (``n`` = frames x vertexCount); the middle is
+    ``(Q1 + Q3) / 2``, the size ``S`` the largest ``Q3 - Q1``; a coordinate is
+    far when ``|p - middle| > 100 S``, in float64 (as the C# baker computes it).
+
+    Parameters
+    ----------
+    reference : (frames, vertexCount, 3) float
+    """
+    frames, vertices = reference.shape[:2]
+    n = frames * vertices
+    ranks = sorted({(n - 1) // 4, 3 * (n - 1) // 4})
+    q1, q3 = np.empty(3), np.empty(3)
+    for axis in range(3):
+        values = np.array(reference[..., axis]).ravel()  # a copy, partitioned in place
+        values.partition(ranks)
+        q1[axis], q3[axis] = values[ranks[0]], values[ranks[-1]]
+        del values
+    middle = (q1 + q3) / 2.0
+    size = float(np.max(q3 - q1))
+    if not size > 0:
+        return FarCoordinates(middle, size, 0, None, float("nan"), 0.0)
+    limit = FAR_SIZES * size
+    count, first, value, largest = 0, None, float("nan"), 0.0
+    step = max(1, _FAR_CHUNK_VERTEX_FRAMES // max(vertices, 1))
+    for start in range(0, frames, step):
+        distance = reference[start:start + step].astype(np.float64)
+        distance -= middle
+        np.abs(distance, out=distance)
+        largest = max(largest, float(distance.max()) / size)
+        far = distance > limit
+        found = int(np.count_nonzero(far))
+        if found and first is None:
+            f, v, a = np.unravel_index(int(np.argmax(far)), far.shape)
+            first = (start + int(f), int(v), int(a))
+            value = float(reference[first])
+        count += found
+        del distance, far  # before the next chunk's
+    return FarCoordinates(middle, size, count, first, value, largest)
+
+
+def far_vertex_rules(m: Manifest, clip: Clip, reference: np.ndarray) -> List[Finding]:
+    """The far-vertex rule on one clip's reference frames: a fail naming the first far
+    coordinate's file, vertex and value; a note when ``settings.allowFarVertices`` is true."""
+    far = far_coordinates(reference)
+    if far.first is None:
+        return []
+    frame, vertex, axis = far.first
+    allowed = m.settings.get("allowFarVertices") is True
+    name = "xyz"[axis]
+    path = m.folder / clip.reference / frame_file_name(frame)
+    text = (f"vertex {vertex} has {name} = {_float32(far.value)}, {far.sizes:.3g} sizes from "
+            f"the clip's middle (the middle of {name} is {far.middle[axis]:.7g}; the size, the "
+            f"largest interquartile range of the axes, is {far.size:.7g}); clip "
+            f"\"{clip.name}\" has {far.count} coordinate(s) more than {FAR_SIZES:g} sizes from "
+            "the middle")
+    if allowed:
+        return [Finding("far-vertices", NOTE, path,
+                        text + "; the bake was told to keep far vertices "
+                        "(settings.allowFarVertices), so every other vertex is stored with "
+                        "the step these bounds give")]
+    return [Finding("far-vertices", FAIL, path,
+                    text + ": a far vertex stretches the bounds, and with them the quantization "
+                    "step of every other vertex; fix the mesh or the animation (a vertex with no "
+                    "bone weights, a broken export), or bake with --allow-far-vertices if it is "
+                    "meant")]
+
+
 def spec_sampler_params(m: Manifest) -> Tuple[np.ndarray, np.ndarray]:
     """(offset, scale), each (3,) float64 of float32 values: the spec's formula on the bounds."""
     low, high = np.array(m.bounds_min), np.array(m.bounds_max)
@@ -90,7 +228,7 @@ def spec_sampler_params(m: Manifest) -> Tuple[np.ndarray, np.ndarray]:
 def _layout(m: Manifest) -> List[Finding]:
     max_width = m.settings.get("maxWidth")
     if not isinstance(max_width, int) or isinstance(max_width, bool) or max_width < 1:
-        return [Finding("layout", FAIL, m.path, f"settings.maxWidth is {max_width!r}; the baker "
+        return [Finding("layout", FAIL, m.path, f"settings.maxWidth is {'missing' if 'maxWidth' not in m.settings else json.dumps(max_width)}; the baker "
                         "writes the positive integer it laid the maps out for")]
     rows = 1 if m.vertex_count <= max_width else math.ceil(m.vertex_count / max_width)
     width = math.ceil(m.vertex_count / rows)
@@ -179,12 +317,13 @@ def _padding(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Findi
 def _half_alpha(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Finding]:
     if m.precision != "half":
         return []
-    from .decode import texel_address
-
+    width = m.maps[index].width
     bad = 0
     for clip in (c for c in m.clips if c.map == index):
-        y, x = texel_address(m, clip)
-        bad += int(np.count_nonzero(files[0][y, x[None, :], 3] != 1))
+        # A frame's rows end to end hold its vertices in order (see texel_address).
+        rows = files[0][clip.first_row:clip.first_row + clip.frames * clip.rows_per_frame]
+        alpha = rows.reshape(clip.frames, clip.rows_per_frame * width, -1)[:, :m.vertex_count, 3]
+        bad += int(np.count_nonzero(alpha != 1))
     if not bad:
         return []
     return [Finding("half-alpha", FAIL, m.folder / m.maps[index].files[0],
@@ -192,9 +331,16 @@ def _half_alpha(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Fi
                     "the position with alpha 1")]
 
 
+# Unicode categories FileNames.Sanitize keeps: letters, combining marks and decimal digits.
+NAME_CATEGORIES = {"Lu", "Ll", "Lt", "Lm", "Lo", "Mn", "Mc", "Nd"}
+
+
 def sanitize(name: str) -> str:
-    """A name as the baker writes it in file names (FileNames.Sanitize)."""
-    safe = re.sub(r"[^A-Za-z0-9_.-]", "_", name or "_")
+    """A name as the baker writes it in file names (FileNames.Sanitize): letters and digits of
+    any script, with their combining marks, and ``_ - .`` stay; every other character
+    becomes ``_``."""
+    safe = "".join(c if c in "_-." or unicodedata.category(c) in NAME_CATEGORIES else "_"
+                   for c in (name or "_"))
     return safe.replace(".", "_") if not safe.strip(".") else safe
 
 
@@ -212,6 +358,11 @@ def _magnitude(m: Manifest) -> float:
 
 def _f32(values) -> np.ndarray:
     return np.asarray(values, dtype=np.float64).astype(np.float32).astype(np.float64)
+
+
+def _float32(value: float) -> str:
+    """A float32 value in the shortest text that reads back as it: ``1e+30``, ``7.25``."""
+    return str(np.float32(value))
 
 
 def _vec(values) -> str:

@@ -217,3 +217,28 @@ def test_report_folder(tmp_path, rng, run_cli):
     result = run_cli(root / "c", "--report", "/proc/gpuanim-no-report-here")
     assert result.returncode == 2 and result.stderr.count("\n") == 1
     assert result.stderr.startswith("gpuanim-check: error: /proc/gpuanim-no-report-here: ")
+
+
+def test_closed_stdout_is_no_traceback(bundle):
+    """`gpuanim-check ... | head`: the reader of stdout has gone; no BrokenPipeError trace."""
+    import os
+    import subprocess
+    fake = bundle("rgb24")
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
+    read, write = os.pipe()
+    os.close(read)  # before the command writes a byte: its first write breaks the pipe
+    try:
+        result = subprocess.run([sys.executable, "-m", "gpuanim", str(fake.path)], stdout=write,
+                                stderr=subprocess.PIPE, text=True, env=env, timeout=120)
+    finally:
+        os.close(write)
+    assert result.returncode == 2
+    assert result.stderr == "", result.stderr
+
+
+def test_help_names_the_exit_codes(run_cli):
+    result = run_cli("--help")
+    assert result.returncode == 0
+    assert "Exit status: 0 every bundle passes, 1 some bundle fails a check, 2" in \
+        " ".join(result.stdout.split())
+    assert "GPUANIM_DEBUG=1" in result.stdout

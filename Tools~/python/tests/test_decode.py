@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from bundle_factory import make_bundle
-from gpuanim.decode import (decode_clip, half_bound, noise_allowance, quantization_bound,
-                            texel_address)
+from gpuanim.decode import (clip_texels, decode_clip, half_bound, noise_allowance,
+                            quantization_bound, texel_address)
 from gpuanim.manifest import load_manifest
 from gpuanim.maps import load_maps
 
@@ -126,3 +126,25 @@ class TestHalfBound:
         error = np.abs(below.astype(np.float16).astype(np.float64) - below)
         np.testing.assert_array_equal(half_bound(below), edges * 2.0 ** -12)
         assert np.all(error <= half_bound(below))
+
+
+@pytest.mark.parametrize("precision", PRECISIONS)
+def test_frames_of_a_clip_read_as_the_whole_clip(bundle, precision):
+    # Any frames, as an index array or a run (slice), give the whole clip's rows for them.
+    m = load_manifest(bundle(precision, "atlas", max_width=8).path)
+    maps = load_maps(m)
+    for clip in m.clips:
+        y, x = texel_address(m, clip)
+        whole = clip_texels(m, maps, clip)
+        for frames in ([clip.frames - 1, 0], [1], np.arange(clip.frames)):
+            part_y, part_x = texel_address(m, clip, np.array(frames))
+            np.testing.assert_array_equal(part_y, y[frames])
+            np.testing.assert_array_equal(part_x, x)
+            for got, want in zip(clip_texels(m, maps, clip, np.array(frames)), whole):
+                np.testing.assert_array_equal(got, want[frames])
+        for got, want in zip(clip_texels(m, maps, clip, slice(1, clip.frames)), whole):
+            assert got.dtype == np.float64 and got.shape == (clip.frames - 1, 37, 3)
+            np.testing.assert_array_equal(got, want[1:])
+        # The texels are those the addresses name.
+        for got, texture in zip(whole, maps[clip.map]):
+            np.testing.assert_array_equal(got, texture[y, x[None, :], :3])

@@ -5,7 +5,13 @@ import pytest
 
 import breakers
 from bundle_factory import make_bundle, random_clips
+from gpuanim import BundleError
 from gpuanim.check import check_bundle
+from gpuanim.clipdata import BundleData, ClipData
+from gpuanim.decode import texel_address, to_units
+from gpuanim.manifest import load_manifest
+from gpuanim.maps import load_maps
+from gpuanim.reference import load_reference
 
 BYTE_PRECISIONS = ["rgb24", "rgb24-axis", "rgb24x2"]
 
@@ -105,3 +111,82 @@ def test_noise_on_every_value_is_not_called_a_cause(tmp_path, rng):
     other = random_clips(np.random.default_rng(99))
     report = check_bundle(make_bundle(tmp_path / "b", other, "rgb24", reference=clips).path)
     assert not report.passed and all(c.diagnoses == [] for c in report.clips)
+
+
+def _whole_map_ideal(m, references, around):
+    """The exact encoding of a clip's whole map set, as the diagnoses built it before they
+    read only the rows they need: around's frames and the ones beside them, and the end
+    frames of the map's other clips."""
+    index = around.clip.map
+    ideal = np.zeros((m.maps[index].height, m.maps[index].width, 3))
+    for clip in (c for c in m.clips if c.map == index):
+        last = clip.frames - 1
+        if clip.name == around.clip.name:
+            frames = np.concatenate([around.frames - 1, around.frames, around.frames + 1])
+        else:
+            frames = np.array([0, last])
+        frames = np.unique(np.clip(frames, 0, last))
+        y, x = texel_address(m, clip)
+        ideal[y[frames], x[None, :]] = to_units(m, references[clip.name][frames])
+    return ideal
+
+
+@pytest.mark.parametrize("max_width", [2048, 8])
+def test_ideal_rows_are_the_whole_map_ideal(tmp_path, rng, max_width):
+    fake = make_bundle(tmp_path / "b", random_clips(rng, frames=(7, 4, 5)), "rgb24-axis",
+                       layout="atlas", max_width=max_width)
+    m = load_manifest(fake.path)
+    maps = load_maps(m)
+    references = {c.name: load_reference(m, c) for c in m.clips}
+    for clip in m.clips:
+        data = ClipData(m, maps, clip, references[clip.name])
+        for around in (data.part(np.arange(clip.frames)), data.part([0, clip.frames - 1])):
+            whole = _whole_map_ideal(m, references, around)
+            # Nothing remembered: the other clips' end frames are read from their files.
+            rows = np.arange(m.maps[0].height)
+            np.testing.assert_array_equal(BundleData(m, maps).ideal_rows(around, rows), whole)
+            bundle = BundleData(m, maps)
+            for other in m.clips:
+                bundle.remember(ClipData(m, maps, other, references[other.name]))
+            some = np.unique(np.concatenate([around.address[0].ravel(), [0]]))
+            np.testing.assert_array_equal(bundle.ideal_rows(around, some), whole[some])
+
+
+def test_end_frames_are_copies_and_read_lazily(tmp_path, rng):
+    fake = make_bundle(tmp_path / "b", random_clips(rng), "rgb24", layout="atlas")
+    m = load_manifest(fake.path)
+    maps = load_maps(m)
+    walk, run = m.clips
+    reference = load_reference(m, walk)
+    bundle = BundleData(m, maps)
+    bundle.remember(ClipData(m, maps, walk, reference))
+    ends = bundle.end_frames(walk)
+    assert ends.dtype == np.float32 and not np.shares_memory(ends, reference)
+    np.testing.assert_array_equal(ends, reference[[0, -1]])
+    # Run is not loaded: its first and last OBJ files are read.
+    np.testing.assert_array_equal(bundle.end_frames(run), fake.positions["Run"][[0, -1]])
+    # A faulty file, or one that leads out of the bundle, is not read: the check
+    # refuses the bundle when it loads the clip.
+    last = fake.path / "reference" / "Run" / "0002.obj"
+    outside = tmp_path / "outside.obj"
+    outside.write_bytes(last.read_bytes())
+    last.unlink()
+    last.symlink_to(outside)
+    assert BundleData(m, maps).end_frames(run) is None
+    last.unlink()
+    last.write_bytes(outside.read_bytes())
+    assert BundleData(m, maps).end_frames(run) is not None
+    (fake.path / "reference" / "Run" / "0000.obj").write_text("v 1 2\n")
+    assert BundleData(m, maps).end_frames(run) is None
+
+
+def test_a_fault_in_a_later_clip_still_refuses_the_bundle(tmp_path, rng):
+    # Walk fails and its diagnosis reads Run's first frame (the row above Walk's last)
+    # before Run is loaded; Run's fault is then reported as the check always did.
+    fake = make_bundle(tmp_path / "b", random_clips(rng), "rgb24", layout="atlas")
+    breakers.half_texel(fake, dx=0, dy=1)
+    assert [c.diagnoses[0].cause for c in check_bundle(fake.path).clips] == ["half-texel"] * 2
+    (fake.path / "reference" / "Run" / "0000.obj").write_text("v 1 2\n")
+    with pytest.raises(BundleError, match="needs three coordinates") as error:
+        check_bundle(fake.path)
+    assert error.value.path.name == "0000.obj" and error.value.path.parent.name == "Run"

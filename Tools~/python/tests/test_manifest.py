@@ -132,3 +132,74 @@ def test_missing_manifest(tmp_path):
     with pytest.raises(BundleError, match="no manifest.json here") as info:
         load_manifest(tmp_path)
     assert info.value.path == tmp_path / "manifest.json"
+
+
+PATHS = {
+    "map up and out": (_set("maps", 0, "files", value=["../../etc/passwd"]),
+                       'maps[0].files[0] is "../../etc/passwd", which goes up out of the bundle '
+                       'folder ("..")'),
+    "map up inside a path": (_set("maps", 0, "files", value=["maps/../../x.png"]),
+                             'maps[0].files[0] is "maps/../../x.png", which goes up out'),
+    "map absolute": (_set("maps", 0, "files", value=["/etc/passwd"]),
+                     'maps[0].files[0] is "/etc/passwd", an absolute path'),
+    "map drive letter": (_set("maps", 0, "files", value=["C:/maps/a.png"]),
+                         'maps[0].files[0] is "C:/maps/a.png", an absolute path'),
+    "map backslash": (_set("maps", 0, "files", value=["maps\\a.png"]),
+                      'maps[0].files[0] is "maps\\\\a.png", which holds a backslash'),
+    "reference up and out": (_set("clips", 1, "reference", value="../../../../etc"),
+                             'clips[1].reference is "../../../../etc", which goes up out of the '
+                             'bundle folder'),
+    "reference absolute": (_set("clips", 1, "reference", value="/tmp"),
+                           'clips[1].reference is "/tmp", an absolute path; paths in the '
+                           "manifest are relative to the bundle folder and stay inside it"),
+    "reference with NUL": (_set("clips", 0, "reference", value="reference/Walk\0x"),
+                           'clips[0].reference is "reference/Walk\\u0000x", which holds a NUL'),
+    "reference UNC": (_set("clips", 0, "reference", value="\\\\server\\share"),
+                      'clips[0].reference is "\\\\\\\\server\\\\share", an absolute path'),
+}
+
+
+@pytest.mark.parametrize("edit, expected", PATHS.values(), ids=PATHS.keys())
+def test_paths_stay_in_the_bundle(bundle, edit, expected):
+    fake = bundle("rgb24")
+    fake.edit_manifest(edit)
+    with pytest.raises(BundleError) as info:
+        load_manifest(fake.path)
+    assert info.value.path == fake.manifest_path
+    assert info.value.message.startswith(expected), info.value.message
+
+
+def test_dots_inside_names_are_fine(bundle):
+    fake = bundle("rgb24")
+    fake.edit_manifest(_set("clips", 0, "reference", value="./reference/Walk"))
+    assert load_manifest(fake.path).clips[0].reference == "./reference/Walk"
+
+
+def test_deeply_nested_manifest(tmp_path):
+    (tmp_path / "manifest.json").write_text("[" * 100000 + "]" * 100000)
+    with pytest.raises(BundleError, match="nested too deeply to be a bundle manifest") as info:
+        load_manifest(tmp_path)
+    assert info.value.path == tmp_path / "manifest.json"
+
+
+def test_a_map_given_as_the_bundle(bundle):
+    fake = bundle("rgb24")
+    png = next(fake.path.glob("*.png"))
+    with pytest.raises(BundleError) as info:
+        load_manifest(png)
+    assert info.value.path == png
+    assert info.value.message.startswith("is a file, not a bundle; pass a bundle folder")
+
+
+def test_manifest_that_is_a_folder(tmp_path):
+    (tmp_path / "manifest.json").mkdir()
+    with pytest.raises(BundleError, match="is a folder, not a file"):
+        load_manifest(tmp_path)
+
+
+def test_integer_of_thousands_of_digits(bundle):
+    fake = bundle("rgb24")
+    fake.manifest_path.write_text(fake.manifest_path.read_text().replace(
+        '"vertexCount": 37', '"vertexCount": ' + "7" * 5000))
+    with pytest.raises(BundleError, match="cannot be read as a manifest .*Exceeds the limit"):
+        load_manifest(fake.path)

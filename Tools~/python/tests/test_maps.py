@@ -115,3 +115,71 @@ def test_npy_corrupt(tmp_path):
     (tmp_path / "m.npy").write_bytes(data[:100])
     with pytest.raises(BundleError, match="not a readable .npy file"):
         load_map_set(tmp_path, HALF)
+
+
+def test_map_that_is_a_folder(tmp_path):
+    (tmp_path / "m.png").mkdir()
+    with pytest.raises(BundleError, match="map file of \"M\" is a folder, not a file") as info:
+        load_map_set(tmp_path, RGB24)
+    assert info.value.path == tmp_path / "m.png"
+
+
+def test_palette_wording(tmp_path, texels):
+    Image.fromarray(texels, "RGB").convert("P").save(tmp_path / "m.png")
+    with pytest.raises(BundleError, match="is an 8-bit palette PNG"):
+        load_map_set(tmp_path, RGB24)
+
+
+@pytest.fixture
+def fake(bundle):
+    return bundle("rgb24", "atlas")
+
+
+def test_map_linked_out_of_the_bundle(fake, tmp_path):
+    from gpuanim.manifest import load_manifest
+    from gpuanim.maps import load_maps
+    path = next(fake.path.glob("*.png"))
+    outside = tmp_path / "outside.png"
+    path.rename(outside)
+    path.symlink_to(outside)
+    with pytest.raises(BundleError) as info:
+        load_maps(load_manifest(fake.path))
+    assert info.value.path == path
+    assert info.value.message.startswith(
+        f'maps[0].files[0] "{path.name}" leads out of the bundle folder through a link '
+        f"(to {outside})")
+
+
+def test_map_in_a_folder_linked_out_of_the_bundle(fake, tmp_path):
+    from gpuanim.manifest import load_manifest
+    from gpuanim.maps import load_maps
+    path = next(fake.path.glob("*.png"))
+    (tmp_path / "shared").mkdir()
+    path.rename(tmp_path / "shared" / path.name)
+    (fake.path / "maps").symlink_to(tmp_path / "shared", target_is_directory=True)
+    fake.edit_manifest(lambda d: d["maps"][0].update(files=[f"maps/{path.name}"]))
+    with pytest.raises(BundleError, match=r'maps\[0\].files\[0\] "maps/.*" leads out of the '
+                                          "bundle folder"):
+        load_maps(load_manifest(fake.path))
+
+
+def test_map_linked_inside_the_bundle_is_fine(fake):
+    from gpuanim.manifest import load_manifest
+    from gpuanim.maps import load_maps
+    path = next(fake.path.glob("*.png"))
+    (fake.path / "maps").mkdir()
+    path.rename(fake.path / "maps" / "real.png")
+    path.symlink_to("maps/real.png")
+    (loaded,) = load_maps(load_manifest(fake.path))[0]
+    assert loaded.shape == (8, 37, 3)
+
+
+def test_link_loop(fake):
+    from gpuanim.manifest import load_manifest
+    from gpuanim.maps import load_maps
+    path = next(fake.path.glob("*.png"))
+    path.unlink()
+    path.symlink_to(path.name)
+    with pytest.raises(BundleError, match="its links cannot be followed") as info:
+        load_maps(load_manifest(fake.path))
+    assert info.value.path == path

@@ -1,5 +1,9 @@
-"""Reference frames: OBJ loading, order and counts."""
+"""Reference frames: OBJ loading, order and counts, and the bundle's boundary.
 
+The OBJ reader's contract itself is tests/test_obj_contract.py.
+"""
+
+import os
 import shutil
 
 import numpy as np
@@ -17,14 +21,14 @@ def test_loads_frames_in_order(bundle, rng):
     m = load_manifest(fake.path)
     for clip in m.clips:
         frames = load_reference(m, clip)
-        assert frames.shape == (clip.frames, 37, 3) and frames.dtype == np.float64
+        assert frames.shape == (clip.frames, 37, 3) and frames.dtype == np.float32
         assert np.array_equal(frames, fake.positions[clip.name])  # float32 exact
 
 
 def test_values_are_rounded_to_float32(tmp_path):
     (tmp_path / "a.obj").write_text("v 0.1 0.2 0.3\n")
     v = load_obj_vertices(tmp_path / "a.obj")
-    assert np.array_equal(v, np.float32([[0.1, 0.2, 0.3]]).astype(np.float64))
+    assert v.dtype == np.float32 and np.array_equal(v, np.float32([[0.1, 0.2, 0.3]]))
 
 
 def test_point_only_obj(tmp_path, rng):
@@ -87,54 +91,94 @@ def test_missing_folder(bundle):
         load_reference(m, m.clips[1])
 
 
-# Files the fast path reads: it must give exactly what trimesh gives.
-PLAIN = {
-    "points": "v 1 2 3\nv 4 5 6\nv 7 8 9\n",
-    "faces": "v 1 2 3\nv 4 5 6\nv 7 8 9\nv 1 1 1\nf 4 3 2\nf 1 2 3\n",
-    "normals and uvs": "# exported\no Mesh\nv 1 2 3\nvn 0 0 1\nvt 0 0\nv 4 5 6\nvn 0 1 0\n"
-                       "vt 1 0\nv 7 8 9\nvn 1 0 0\nvt 0 1\ns off\nf 1/1/1 2/2/2 3/3/3\n",
-    "crlf": "g Group\r\nv 1 2 3\r\nv 4 5 6\r\nv 7 8 9\r\nf 1 2 3\r\n",
-    "exponents and signs": "v 1e-3 -2.5E+2 +3\nv .5 5. -0\nv 3.4028235e38 -1e-45 0\n",
-    "no final newline": "v 1 2 3\nv 4 5 6",
-    "blank lines": "\n\nv 1 2 3\n\nv 4 5 6\n\n",
-}
-# Files it leaves to trimesh (it returns None): anything trimesh might read otherwise.
-ODD = {
-    "tabs": "v\t1\t2\t3\nv 4 5 6\n",
-    "two objects": "o A\nv 1 2 3\nf 1 1 1\no B\nv 4 5 6\nf 2 2 2\n",
-    "materials": "mtllib a.mtl\nv 1 2 3\nusemtl m\nf 1 1 1\n",
-    "colours": "v 1 2 3 0.5 0.5 0.5\nv 4 5 6 1 1 1\n",
-    "continuation": "v 1 2 \\\n3\nv 4 5 6\n",
-    "leading space": " v 1 2 3\nv 4 5 6\n",
-    "not a number": "v 1 2 x\nv 4 5 6\n",
-    "no vertices": "# nothing\n",
-}
+
+@pytest.mark.parametrize("content, line, message", [
+    ("", None, "the file has no vertices ('v' lines); is it an OBJ frame?"),
+    ("v 1 2\nv x y z\n", 1, "a 'v' line needs three coordinates"),
+    ("v 1 2 3\nv 1 nan 3\n", 2, "vertex 1 has the coordinate 'nan', which is not finite"),
+])
+def test_broken_frame_names_file_and_line(bundle, content, line, message):
+    fake = bundle("rgb24")
+    path = fake.path / "reference" / "Walk" / "0002.obj"
+    path.write_text(content)
+    m = load_manifest(fake.path)
+    with pytest.raises(BundleError) as info:
+        load_reference(m, m.clips[0])
+    assert info.value.path == path and info.value.line == line
+    assert info.value.message.startswith(message)
 
 
-@pytest.mark.parametrize("text", PLAIN.values(), ids=PLAIN.keys())
-def test_fast_path_matches_trimesh(tmp_path, text):
-    from gpuanim.reference import _plain_obj_vertices, _trimesh_vertices
-    path = tmp_path / "f.obj"
-    path.write_bytes(text.encode())
-    fast = _plain_obj_vertices(path)
-    assert fast is not None
-    np.testing.assert_array_equal(fast, _trimesh_vertices(path))
+def test_frames_the_bake_accepts_are_read(bundle):
+    """Tabs, a BOM, CR line ends, mtllib with loose vertices, faces past the end."""
+    fake = bundle("rgb24")
+    folder = fake.path / "reference" / "Walk"
+    frames = fake.positions["Walk"]
+    texts = [lambda t: t.replace(" ", "\t"), lambda t: "\ufeff" + t,
+             lambda t: t.replace("\n", "\r"),
+             lambda t: "mtllib m.mtl\nusemtl a\n" + t + "f 1 2 3\nf 1 2 999\n"]
+    for f, change in enumerate(texts):
+        write_obj(folder / f"{f:04d}.obj", frames[f])
+        text = (folder / f"{f:04d}.obj").read_text()
+        (folder / f"{f:04d}.obj").write_bytes(change(text).encode())
+    m = load_manifest(fake.path)
+    assert np.array_equal(load_reference(m, m.clips[0]), frames)
 
 
-@pytest.mark.parametrize("text", ODD.values(), ids=ODD.keys())
-def test_fast_path_leaves_odd_files_to_trimesh(tmp_path, text):
-    from gpuanim.reference import _plain_obj_vertices
-    path = tmp_path / "f.obj"
-    path.write_bytes(text.encode())
-    assert _plain_obj_vertices(path) is None
+def test_frame_that_is_a_folder(bundle):
+    fake = bundle("rgb24")
+    path = fake.path / "reference" / "Walk" / "0001.obj"
+    path.unlink()
+    path.mkdir()
+    m = load_manifest(fake.path)
+    with pytest.raises(BundleError, match="is a folder, not an OBJ file") as info:
+        load_reference(m, m.clips[0])
+    assert info.value.path == path
 
 
-def test_fast_path_matches_trimesh_on_many_values(tmp_path, rng):
-    from gpuanim.reference import _plain_obj_vertices, _trimesh_vertices
-    values = np.concatenate([rng.normal(size=(300, 3)) * 10.0 ** rng.integers(-8, 9, (300, 1)),
-                             rng.uniform(-1e3, 1e3, (300, 3))])
-    for i, fmt in enumerate(["%.9g", "%.17g", "%.3f", "%.7e"]):
-        path = tmp_path / f"{i}.obj"
-        path.write_text("".join("v " + " ".join(fmt % x for x in row) + "\n" for row in values)
-                        + "f 1 2 3\n")
-        np.testing.assert_array_equal(_plain_obj_vertices(path), _trimesh_vertices(path))
+def test_reference_folder_linked_out_of_the_bundle(bundle, tmp_path):
+    fake = bundle("rgb24")
+    folder = fake.path / "reference" / "Run"
+    outside = tmp_path / "elsewhere"
+    shutil.move(folder, outside)
+    folder.symlink_to(outside, target_is_directory=True)
+    m = load_manifest(fake.path)
+    with pytest.raises(BundleError) as info:
+        load_reference(m, m.clips[1])
+    assert info.value.path == folder
+    assert info.value.message.startswith('clips[1].reference "reference/Run" leads out of the '
+                                         f"bundle folder through a link (to {outside})")
+
+
+def test_reference_frame_linked_out_of_the_bundle(bundle, tmp_path):
+    fake = bundle("rgb24")
+    path = fake.path / "reference" / "Run" / "0002.obj"
+    outside = tmp_path / "frame.obj"
+    shutil.move(path, outside)
+    path.symlink_to(outside)
+    m = load_manifest(fake.path)
+    with pytest.raises(BundleError, match='clips.1..reference "reference/Run/0002.obj" leads '
+                                          "out of the bundle folder") as info:
+        load_reference(m, m.clips[1])
+    assert info.value.path == path
+
+
+def test_links_inside_the_bundle_are_fine(bundle):
+    fake = bundle("rgb24")
+    ref = fake.path / "reference"
+    os.rename(ref / "Run", ref / "run-frames")
+    (ref / "Run").symlink_to("run-frames", target_is_directory=True)
+    frame = ref / "Walk" / "0003.obj"
+    os.rename(frame, fake.path / "walk-3.obj")
+    frame.symlink_to(os.path.relpath(fake.path / "walk-3.obj", frame.parent))
+    m = load_manifest(fake.path)
+    assert np.array_equal(load_reference(m, m.clips[1]), fake.positions["Run"])
+    assert np.array_equal(load_reference(m, m.clips[0]), fake.positions["Walk"])
+
+
+def test_linked_bundle_folder_is_fine(bundle, tmp_path):
+    """The bundle folder itself may be a link: its files are inside its target."""
+    fake = bundle("rgb24")
+    link = tmp_path / "link"
+    link.symlink_to(fake.path, target_is_directory=True)
+    m = load_manifest(link)
+    assert np.array_equal(load_reference(m, m.clips[0]), fake.positions["Walk"])

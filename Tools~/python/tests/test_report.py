@@ -47,8 +47,9 @@ def test_pictures_are_written_and_differ(tmp_path, good_and_broken):
 def test_table_names_the_cause(good_and_broken):
     table = format_table(good_and_broken[1]).splitlines()
     assert table[2].split()[0] == "Walk" and table[2].endswith("FAIL    vertex order mismatch")
-    assert table[5].startswith("  likely cause: vertex order mismatch: matched by their paths")
-    assert "Fix: re-bake" in table[5] and table[5].endswith("[clips: Walk, Run]")
+    assert table[5].startswith("  worst value: clip ")
+    assert table[6].startswith("  likely cause: vertex order mismatch: matched by their paths")
+    assert "Fix: re-bake" in table[6] and table[6].endswith("[clips: Walk, Run]")
 
 
 def test_json_carries_diagnoses_findings_and_checks(good_and_broken):
@@ -76,3 +77,74 @@ def test_half_and_point_clouds_draw(tmp_path, rng):
     fake = make_bundle(tmp_path / "h", random_clips(rng, frames=(1,)), "half", "atlas")
     written = write_pictures(check_bundle(fake.path), tmp_path / "pictures")
     assert all(p.stat().st_size > 2000 for p in written)
+
+
+def _one_texel_off(tmp_path, rng, precision="rgb24"):
+    """A bundle with one stored byte of clip Run, frame 2, vertex 7, axis y raised by 40."""
+    from PIL import Image as PILImage
+    fake = make_bundle(tmp_path / "b", random_clips(rng), precision)
+    path = next(fake.path.glob("*Run*.png"))
+    texels = np.asarray(PILImage.open(path))[::-1].copy()  # texel order
+    texels[2, 7, 1] = np.clip(int(texels[2, 7, 1]) + 40 * (1 if texels[2, 7, 1] < 128 else -1),
+                              0, 255)
+    PILImage.fromarray(np.ascontiguousarray(texels[::-1]), "RGB").save(path)
+    m = fake.manifest()
+    # The manifest's numbers are float32 values, as the checker reads them.
+    scale, offset = (float(np.float32(m["samplerParams"][k][1])) for k in ("scale", "offset"))
+    decoded = texels[2, 7, 1] / 255.0 * scale + offset
+    return fake, decoded, scale / 255.0
+
+
+def test_table_names_the_worst_value(tmp_path, rng):
+    fake, decoded, step = _one_texel_off(tmp_path, rng)
+    report = check_bundle(fake.path)
+    assert not report.passed
+    lines = format_table(report).splitlines()
+    reference = float(fake.positions["Run"][2, 7, 1])
+    steps = abs(decoded - reference) / step
+    assert steps > 10
+    assert lines[4].startswith("FAIL: 1 of 2 clip(s)")
+    assert lines[5] == (f"  worst value: clip Run, frame 2, vertex 7, axis y: decoded "
+                        f"{decoded:.7g} vs reference {reference:.7g}, error {steps:.3g} steps "
+                        "(the bound is 0.5); reference/Run/0002.obj")
+    worst = report_dict(report)["clips"][1]["worst"]
+    assert (worst["frame"], worst["vertex"], worst["axis"]) == (2, 7, 1)
+    assert worst["file"] == "reference/Run/0002.obj"
+    assert worst["reference"] == reference and abs(worst["decoded"] - decoded) < 1e-9
+
+
+def test_passing_table_names_the_largest_error(tmp_path, rng):
+    fake = make_bundle(tmp_path / "b", random_clips(rng), "rgb24-axis")
+    report = check_bundle(fake.path)
+    assert report.passed
+    line = format_table(report).splitlines()[4 + 1]
+    # rgb24-axis: a bound per axis; the clip with the largest error in steps is named.
+    step = np.float32(fake.manifest()["samplerParams"]["scale"]).astype(np.float64) / 255.0
+    steps = {c: fake.true_error(c) / step for c in ("Walk", "Run")}
+    clip = max(steps, key=lambda c: steps[c].max())
+    frame, vertex, axis = np.unravel_index(np.argmax(steps[clip]), steps[clip].shape)
+    assert line.startswith(f"  largest error: clip {clip}, frame {frame}, vertex {vertex}, "
+                           f"axis {'xyz'[axis]}: decoded ")
+    assert f"error {steps[clip].max():.3g} steps; reference/{clip}/{frame:04d}.obj" in line
+    assert "FAIL" not in line and "PASS" not in line
+
+
+def test_report_folder_ownership(tmp_path):
+    from gpuanim.reportdir import check_report_folder, write_index
+    root = tmp_path / "rep"
+    assert check_report_folder(root) is None  # new
+    root.mkdir()
+    (root / "notes.txt").write_text("kept\n")
+    assert check_report_folder(root) is None  # no index.html
+    write_index(root, [], "0 bundles: 0 passed, 0 failed, 0 unusable")
+    assert check_report_folder(root) is None  # ours
+    assert sorted(p.name for p in root.iterdir()) == ["index.html", "notes.txt"]
+    page = root / "index.html"
+    page.write_text('<!doctype html><meta name="generator" content="gpuanim-check"><p>x')
+    assert check_report_folder(root) is None
+    for foreign in ["<html><body>mine</body></html>", "<p>made with gpuanim-check</p>", ""]:
+        page.write_text(foreign)
+        refused = check_report_folder(root)
+        assert refused is not None and refused.path == page
+        assert refused.message == ("was not written by gpuanim-check; nothing was written; "
+                                   "choose a new or empty --report folder, or remove the file")

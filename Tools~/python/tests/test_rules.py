@@ -9,7 +9,8 @@ import pytest
 from gpuanim.check import check_bundle
 from gpuanim.manifest import load_manifest
 from gpuanim.maps import png_chunks
-from gpuanim.rules import closest_power_of_two, manifest_rules, sanitize
+from gpuanim.rules import (ReferenceBounds, closest_power_of_two, manifest_rules,
+                           reference_rules, sanitize)
 
 
 def rules_of(path, severity="fail"):
@@ -118,3 +119,23 @@ def test_manifest_rules_need_no_files(bundle):
     fake = bundle("rgb24x2")
     fake.edit_manifest(lambda d: d["source"].update(tool="gpuanim-bake"))
     assert manifest_rules(load_manifest(fake.path)) == []
+
+
+def test_bounds_rule_reads_running_bounds(bundle):
+    # The rule gets the bounds clip by clip, never the frames of every clip at once.
+    fake = bundle("rgb24-axis")
+    m = load_manifest(fake.path)
+    walk, run = fake.positions["Walk"], fake.positions["Run"]
+    bounds = ReferenceBounds()
+    bounds.add(walk)
+    bounds.add(run)
+    both = np.concatenate([walk, run], axis=0)
+    np.testing.assert_array_equal(bounds.low, both.min(axis=(0, 1)))
+    np.testing.assert_array_equal(bounds.high, both.max(axis=(0, 1)))
+    assert bounds.low.dtype == np.float64 and reference_rules(m, bounds) == []
+    # Bounds of one clip only: the manifest's (those of both) are wider than them.
+    one = ReferenceBounds()
+    one.add(run)
+    assert np.any(one.low > bounds.low) or np.any(one.high < bounds.high)
+    (finding,) = reference_rules(m, one)
+    assert finding.rule == "bounds" and "wider than" in finding.message
