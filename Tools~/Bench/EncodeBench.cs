@@ -11,10 +11,17 @@ namespace GPUAnimBaker.Bench
     /// </summary>
     static class EncodeBench
     {
+        static bool Positive(string text, out int value) =>
+            int.TryParse(text, NumberStyles.None, CultureInfo.InvariantCulture, out value) && value > 0;
+
         static int Main(string[] args)
         {
-            var vertices = args.Length > 0 ? int.Parse(args[0], CultureInfo.InvariantCulture) : 10000;
-            var frames = args.Length > 1 ? int.Parse(args[1], CultureInfo.InvariantCulture) : 256;
+            int vertices = 10000, frames = 256;
+            if (args.Length > 2 || (args.Length > 0 && !Positive(args[0], out vertices)) || (args.Length > 1 && !Positive(args[1], out frames)))
+            {
+                Console.Error.WriteLine("usage: gpuanim-bench-encode [VERTICES [FRAMES]]   (positive whole numbers; default 10000 256)");
+                return 2;
+            }
             var data = new float[frames][];
             for (var f = 0; f < frames; f++)
             {

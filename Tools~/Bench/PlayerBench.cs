@@ -23,7 +23,12 @@ namespace GPUAnimBaker.Bench
 
         static int Main(string[] args)
         {
-            var count = args.Length > 0 ? int.Parse(args[0], CultureInfo.InvariantCulture) : 10000;
+            var count = 10000;
+            if (args.Length > 1 || (args.Length == 1 && (!int.TryParse(args[0], NumberStyles.None, CultureInfo.InvariantCulture, out count) || count < 1)))
+            {
+                Console.Error.WriteLine("usage: gpuanim-bench-player [PLAYERS]   (a positive whole number; default 10000)");
+                return 2;
+            }
             const double frame = 1.0 / 60;
             const int frames = 60 * 60;
             var clips = new[] { new PlayerClip(0, 64, 1, true, 2f), new PlayerClip(64, 32, 1, true, 1f) };

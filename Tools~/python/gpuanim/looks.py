@@ -12,13 +12,14 @@ import subprocess
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import List, Sequence
+from typing import List, Optional, Sequence
 
 import numpy as np
 from PIL import Image, ImageDraw
 
 from . import draw as d
 from .play import Afterimage, Player
+from .shaders import Compiler, ShaderError, find_package
 from .testdata import bake as run_bake, write_job
 
 # DemoLayout's display modes -> gpuanim-play's display names.
@@ -61,12 +62,17 @@ def bake_creature(bake: Path, creature: dict, precision: str = "rgb24") -> Path:
     return run_bake(bake, job, root / "bundles" / f"{creature['name']}-{precision}")
 
 
-def play_looks(bundle: Path, creature: dict, time: float, pipeline: str = "builtin") -> List[Look]:
-    """Every recipe of the creature at ``time`` (seconds of the shader clock), in recipe order."""
+def play_looks(bundle: Path, creature: dict, time: float, pipeline: str = "builtin",
+               compiler: Optional[Compiler] = None) -> List[Look]:
+    """Every recipe of the creature at ``time`` (seconds of the shader clock), in recipe order.
+    Compiles with ``compiler`` (default: one for this call, removed afterwards)."""
+    if compiler is None:
+        with Compiler() as own:
+            return play_looks(bundle, creature, time, pipeline, own)
     looks = []
     for recipe in creature["recipes"]:
         display = DISPLAY[recipe["displayMode"]]
-        player = Player(bundle, creature["clip"]["name"], pipeline=pipeline, display=display)
+        player = Player(bundle, creature["clip"]["name"], pipeline=pipeline, display=display, compiler=compiler)
         afterimage = Afterimage(copies=creature["copies"], fade_step=recipe["fadeStep"],
                                 anim_step=recipe["animStep"], offset_step=tuple(recipe["offsetStep"]))
         result = player.run([time], afterimage)
@@ -150,14 +156,28 @@ def main(argv=None) -> int:
     parser.add_argument("--time", type=float, default=0.7, help="shader clock, seconds (default 0.7)")
     parser.add_argument("--frames-tool", type=Path, default=Path(".build/bin/gpuanim-demo-frames"))
     parser.add_argument("--bake", type=Path, default=Path(".build/bin/gpuanim-bake"))
+    parser.add_argument("--package", type=Path, default=None, metavar="DIR",
+                        help="the package folder whose Shaders/ to run (default: this checkout, else the installed copy)")
     args = parser.parse_args(argv)
     for tool in (args.frames_tool, args.bake):
         if not tool.is_file():
-            parser.exit(2, f"gpuanim.looks: error: {tool} is missing; run bash .ci/build in the package repository\n")
-    with tempfile.TemporaryDirectory() as work:
-        creature = write_creature(args.frames_tool, Path(work))
-        bundle = bake_creature(args.bake, creature)
-        looks = play_looks(bundle, creature, args.time)
+            parser.exit(2, f"gpuanim.looks: error: {tool} is missing; run bash .ci/build in the package repository "
+                           "(or pass --frames-tool and --bake)\n")
+    if args.out.is_dir() or args.out.suffix.lower() != ".png":
+        parser.exit(2, f"gpuanim.looks: error: argument --out: {args.out} is not a .png file path\n")
+    try:
+        package = find_package(args.package) if args.package is not None else None
+    except ShaderError as e:
+        parser.exit(2, "gpuanim.looks: error: argument --package: %s\n" % e)
+    try:
+        with tempfile.TemporaryDirectory(prefix="gpuanim-looks-") as work, Compiler(package=package) as compiler:
+            creature = write_creature(args.frames_tool, Path(work))
+            bundle = bake_creature(args.bake, creature)
+            looks = play_looks(bundle, creature, args.time, compiler=compiler)
+    except ShaderError as e:
+        parser.exit(2, "gpuanim.looks: error: %s\n" % str(e).splitlines()[0])
+    except RuntimeError as e:
+        parser.exit(1, "gpuanim.looks: error: %s\n" % " ".join(str(e).split()))
     faces = np.asarray(creature["triangles"], int).reshape(-1, 3)
     title = (f"The demo sample's six looks at t = {args.time:g} s: {creature['copies']} copies, "
              "decoded by the Built-in RP shader's vertex stage on llvmpipe")

@@ -3,6 +3,19 @@ glslang (HLSL to SPIR-V) and SPIRV-Cross (to GLSL 330 and GLSL ES 3.00).
 
 Unity's own shader includes are replaced by test-only stubs in ``Tools~/shaders/include``;
 the package itself is reachable as ``Packages/com.gpuanimbaker.baker`` like in Unity.
+
+Where the shaders come from (`find_package`):
+
+1. an explicit folder (``gpuanim-play --package DIR``): a package checkout (``package.json``,
+   ``Shaders/``, and ``Tools~/shaders/include`` or else the installed stubs), or a folder laid
+   out like the installed copy below;
+2. the checkout this module runs from (``<repo>/Tools~/python/gpuanim``): the tests, and
+   ``PYTHONPATH="Tools~/python"``, compile the checkout's own shaders;
+3. the copy installed with the package (``gpuanim/_package``: ``package.json``, ``Shaders/``,
+   ``include/``), written by ``setup.py`` when the wheel is built; a non-editable install
+   keeps the shaders of the day it was installed.
+
+When none is found, `ShaderError` says so in one line and names ``--package``.
 """
 import hashlib
 import itertools
@@ -13,17 +26,122 @@ import shutil
 import subprocess
 import tempfile
 import uuid
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Tuple
 
-REPO_ROOT = Path(__file__).resolve().parents[3]
-SHADERS = REPO_ROOT / "Shaders"
-STUB_INCLUDES = REPO_ROOT / "Tools~" / "shaders" / "include"
-PACKAGE_NAME = json.loads((REPO_ROOT / "package.json").read_text())["name"]
+# The shaders of the package, by pipeline (file names under Shaders/).
+PIPELINES = {"builtin": "GPUAnimUnlit.shader", "urp": "GPUAnimUnlitURP.shader"}
 
-# The shaders of the package, by pipeline.
-SHADER_FILES = {"builtin": SHADERS / "GPUAnimUnlit.shader", "urp": SHADERS / "GPUAnimUnlitURP.shader"}
+HERE = Path(__file__).resolve().parent
+# The checkout this module would sit in: <repo>/Tools~/python/gpuanim/shaders.py.
+CHECKOUT = HERE.parents[2] if len(HERE.parents) > 2 and HERE.parents[1].name == "Tools~" else None
+# The copy of the package's shader files installed with the module (see setup.py).
+INSTALLED = HERE / "_package"
+# Where a checkout keeps the test-only stand-ins for Unity's includes.
+CHECKOUT_INCLUDES = Path("Tools~") / "shaders" / "include"
+
+
+class ShaderError(Exception):
+    """A shader failed to compile, validate or cross-compile (the message holds the tool
+    output), or the package's shaders cannot be found."""
+
+
+@dataclass(frozen=True)
+class PackageFiles:
+    """The shader sources of one copy of the package.
+
+    root : the folder Unity would call ``Packages/<name>`` (holds ``package.json`` and ``Shaders/``).
+    includes : the stand-ins for Unity's own includes (``UnityCG.cginc``, URP's ShaderLibrary).
+    origin : "checkout", "installed" or "--package", for messages.
+    """
+
+    root: Path
+    includes: Path
+    name: str
+    origin: str
+
+    @property
+    def shaders(self) -> Path:
+        return self.root / "Shaders"
+
+    def shader_file(self, pipeline: str) -> Path:
+        return self.shaders / PIPELINES[pipeline]
+
+
+def _problem(root: Path) -> Optional[str]:
+    """Why ``root`` is not a copy of the package's shader sources (None: it is)."""
+    if not root.is_dir():
+        return "no such folder" if not root.exists() else "not a folder"
+    for path in [root / "package.json"] + [root / "Shaders" / f for f in PIPELINES.values()]:
+        if not path.is_file():
+            return "no %s here" % path.relative_to(root).as_posix()
+    return None
+
+
+def _name(root: Path) -> str:
+    path = root / "package.json"
+    try:
+        name = json.loads(path.read_text(encoding="utf-8")).get("name")
+    except (OSError, ValueError, AttributeError) as e:
+        raise ShaderError("%s: cannot read the package name (%s); is this the GPU Anim Baker package?" % (path, e))
+    if not isinstance(name, str) or not name:
+        raise ShaderError('%s: no "name"; is this the GPU Anim Baker package?' % path)
+    return name
+
+
+def _includes(root: Path) -> Optional[Path]:
+    for candidate in (root / CHECKOUT_INCLUDES, root / "include", INSTALLED / "include"):
+        if (candidate / "UnityCG.cginc").is_file():
+            return candidate
+    return None
+
+
+def find_package(explicit: Optional[Path] = None) -> PackageFiles:
+    """The package's shader sources: ``explicit`` if given, else the checkout this module
+    runs from, else the copy installed with it. Raises `ShaderError` (one line) when none is usable."""
+    if explicit is not None:
+        root = Path(explicit).expanduser().resolve()
+        problem = _problem(root)
+        if problem:
+            raise ShaderError("%s: %s; pass the GPU Anim Baker package folder (the one holding "
+                              "package.json and Shaders/)" % (explicit, problem))
+        includes = _includes(root)
+        if includes is None:
+            raise ShaderError("%s: no stand-ins for Unity's includes (%s) here and none installed; pass a "
+                              "checkout of the package repository" % (explicit, CHECKOUT_INCLUDES.as_posix()))
+        return PackageFiles(root, includes, _name(root), "--package")
+    if CHECKOUT is not None and _problem(CHECKOUT) is None and (CHECKOUT / CHECKOUT_INCLUDES / "UnityCG.cginc").is_file():
+        return PackageFiles(CHECKOUT, CHECKOUT / CHECKOUT_INCLUDES, _name(CHECKOUT), "checkout")
+    if _problem(INSTALLED) is None and (INSTALLED / "include" / "UnityCG.cginc").is_file():
+        return PackageFiles(INSTALLED, INSTALLED / "include", _name(INSTALLED), "installed")
+    raise ShaderError("the package's shaders are not found: %s is not in a package checkout and %s holds no "
+                      "installed copy; reinstall with pip install \"path/to/Tools~/python[play]\" or pass "
+                      "--package DIR (the package folder holding package.json and Shaders/)" % (HERE, INSTALLED))
+
+
+_DEFAULT: Optional[PackageFiles] = None
+
+
+def default_package() -> PackageFiles:
+    """`find_package()`, found once per process."""
+    global _DEFAULT
+    if _DEFAULT is None:
+        _DEFAULT = find_package()
+    return _DEFAULT
+
+
+def __getattr__(name):
+    """The default package's paths, looked up on first use so that importing this module never
+    fails: REPO_ROOT (its root), SHADERS, STUB_INCLUDES, PACKAGE_NAME and SHADER_FILES."""
+    if name in ("REPO_ROOT", "SHADERS", "STUB_INCLUDES", "PACKAGE_NAME", "SHADER_FILES"):
+        package = default_package()
+        return {"REPO_ROOT": package.root, "SHADERS": package.shaders, "STUB_INCLUDES": package.includes,
+                "PACKAGE_NAME": package.name,
+                "SHADER_FILES": {p: package.shader_file(p) for p in PIPELINES}}[name]
+    raise AttributeError("module %r has no attribute %r" % (__name__, name))
+
 
 # Engine keyword sets behind Unity's multi_compile shortcuts ("" = keyword off).
 SHORTCUTS = {
@@ -35,8 +153,11 @@ SHORTCUTS = {
 STAGES = {"vert": "vertex", "frag": "fragment"}
 
 
-class ShaderError(Exception):
-    """A shader failed to compile, validate or cross-compile; the message holds the tool output."""
+class UnknownName(KeyError):
+    """A name (a pass, a clip) that is not there; its text is the message, without KeyError's quotes."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
 
 
 @dataclass
@@ -72,7 +193,7 @@ class Shader:
         for p in self.passes:
             if p.name == name:
                 return p
-        raise KeyError("%s has no pass %r (passes: %s)" % (self.path.name, name, [p.name for p in self.passes]))
+        raise UnknownName("%s has no pass %r (passes: %s)" % (self.path.name, name, ", ".join(p.name for p in self.passes)))
 
 
 PROGRAM = re.compile(r"(CGPROGRAM|HLSLPROGRAM)(.*?)(ENDCG|ENDHLSL)", re.S)
@@ -110,19 +231,43 @@ def parse_shader(path: Path) -> Shader:
 
 
 class Compiler:
-    """Compiles pass stages for keyword sets, caching by source hash."""
+    """Compiles pass stages for keyword sets, caching by source hash.
 
-    def __init__(self, work: Optional[Path] = None):
+    ``work`` is the folder for the compilers' files; without it the compiler makes a
+    ``gpuanim-shaders-*`` temp folder and removes it on `close` (or ``with Compiler() as c``,
+    or when the compiler is garbage-collected, or at exit). ``package`` is the package's
+    shader sources (default: `default_package`)."""
+
+    def __init__(self, work: Optional[Path] = None, package: Optional[PackageFiles] = None):
         for tool in ("glslangValidator", "spirv-val", "spirv-cross"):
             if shutil.which(tool) is None:
                 raise ShaderError("%s is not installed; run bash .ci/setup" % tool)
-        self.work = Path(work or tempfile.mkdtemp(prefix="gpuanim-shaders-"))
+        self.package = package or default_package()
+        if work is None:
+            self.work = Path(tempfile.mkdtemp(prefix="gpuanim-shaders-"))
+            self._cleanup = weakref.finalize(self, shutil.rmtree, str(self.work), True)
+        else:
+            self.work = Path(work)
+            self._cleanup = None
         packages = self.work / "include" / "Packages"
         packages.mkdir(parents=True, exist_ok=True)
-        link = packages / PACKAGE_NAME
-        if not link.exists():
-            link.symlink_to(REPO_ROOT, target_is_directory=True)
+        link = packages / self.package.name
+        if link.is_symlink() and Path(os.readlink(link)) != self.package.root:
+            link.unlink()  # a work folder reused for another copy of the package
+        if not link.is_symlink():
+            link.symlink_to(self.package.root, target_is_directory=True)
         self.cache: Dict[str, bytes] = {}
+
+    def close(self):
+        """Removes the temp folder this compiler made (a ``work`` folder given to it stays)."""
+        if self._cleanup is not None:
+            self._cleanup()
+
+    def __enter__(self) -> "Compiler":
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
 
     def source(self, shader_pass: ShaderPass, keywords: Sequence[str]) -> str:
         defines = "".join("#define %s 1\n" % k for k in sorted(set(keywords)) if k)
@@ -139,7 +284,8 @@ class Compiler:
         out = self.work / (unique + ".spv")
         src.write_text(text)
         run(["glslangValidator", "-D", "-V", "-S", stage, "-e", shader_pass.entry[stage], "--hlsl-dx9-compatible",
-             "-I" + str(STUB_INCLUDES), "-I" + str(self.work / "include"), "-I" + str(SHADERS), str(src),
+             "-I" + str(self.package.includes), "-I" + str(self.work / "include"), "-I" + str(self.package.shaders),
+             str(src),
              "-o", str(out)], "glslang: %s %s %s" % (shader_pass.name, stage, " ".join(k for k in keywords if k)))
         run(["spirv-val", str(out)], "spirv-val")
         self.cache[key] = out.read_bytes()

@@ -29,7 +29,6 @@ PRECISIONS = ["rgb24", "rgb24-axis", "rgb24x2", "half"]
 pytestmark = [
     pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslang is not installed; run bash .ci/setup"),
     pytest.mark.skipif(not BAKE.is_file(), reason=f"{BAKE} is missing: run .ci/setup to build gpuanim-bake"),
-    pytest.mark.skipif(not TESTDATA.is_dir(), reason=f"no real test data at {TESTDATA} (../shared/testdata)"),
 ]
 
 
@@ -83,6 +82,8 @@ def half_rate(clip):
 
 @pytest.fixture(scope="session")
 def bundles(tmp_path_factory):
+    if not TESTDATA.is_dir():
+        pytest.skip(f"no real test data at {TESTDATA} (../shared/testdata)")
     return Bundles(tmp_path_factory.mktemp("play"))
 
 
@@ -362,3 +363,251 @@ def test_shader_shows_what_the_core_player_state_machine_says(bundles):
         from_pose = single[from_clip.name].run([t["fromPlayTime"]]).positions[0, 0, 0]
         expected = (1 - t["weight"]) * from_pose + t["weight"] * to_pose
         assert np.abs(got.positions[0, 0, 0] - expected).max() <= tight, t["name"]
+
+
+# gpuanim-play on bad input: one line naming the argument or file, exit 2, no traceback, and
+# nothing written. A small bundle baked from OBJ frames written here (no test data needed).
+
+import json  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+from gpuanim.play import MAX_COPIES  # noqa: E402
+
+PYTHON_ROOT = Path(__file__).resolve().parents[1]
+CHECKOUT = PYTHON_ROOT.parents[1]
+SMALL_FRAMES = 5
+SMALL_VERTICES = 6
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """A 6-vertex, 5-frame bundle (one looping clip "Wave", 1 s), and its source positions."""
+    root = tmp_path_factory.mktemp("small")
+    t = np.linspace(0, 1, SMALL_FRAMES)[:, None, None]
+    positions = np.sin(3 * t + np.arange(SMALL_VERTICES * 3).reshape(1, SMALL_VERTICES, 3))
+    (root / "frames" / "Wave").mkdir(parents=True)
+    for i, frame in enumerate(positions):
+        (root / "frames" / "Wave" / ("%04d.obj" % i)).write_text("".join("v %.9g %.9g %.9g\n" % tuple(v) for v in frame))
+    job = root / "job.json"
+    job.write_text(json.dumps({"name": "Small", "precision": "rgb24", "layout": "atlas", "maxWidth": 2048,
+                               "clips": [{"name": "Wave", "length": 1.0, "loop": True, "frames": "frames/Wave"}]}))
+    result = run_bake(job, root / "bundle")
+    assert result.returncode == 0, result.stderr
+    return root / "bundle"
+
+
+def play(args, cwd, env=None):
+    """Runs gpuanim-play from the source tree in ``cwd``."""
+    env = dict(os.environ if env is None else env, PYTHONPATH=str(PYTHON_ROOT))
+    return subprocess.run([sys.executable, "-m", "gpuanim.play"] + [str(a) for a in args], cwd=str(cwd),
+                          capture_output=True, text=True, env=env, timeout=300)
+
+
+def tree(*roots):
+    """Every file and folder under ``roots``, with size and modification time."""
+    found = {}
+    for root in roots:
+        for path in [root] + sorted(Path(root).rglob("*")):
+            stat = path.lstat()
+            found[str(path)] = (path.is_dir(), stat.st_size, stat.st_mtime_ns)
+    return found
+
+
+def assert_one_line_error(result, *words):
+    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
+    assert result.stdout == ""
+    assert "Traceback" not in result.stderr, result.stderr
+    lines = result.stderr.strip("\n").splitlines()
+    assert len(lines) == 1, result.stderr
+    assert lines[0].startswith("gpuanim-play: error: "), lines[0]
+    for word in words:
+        assert word in lines[0], (word, lines[0])
+    return lines[0]
+
+
+def write_package(folder: Path, shaders: bool):
+    folder.mkdir()
+    (folder / "package.json").write_text('{"name": "com.gpuanimbaker.baker"}')
+    if shaders:
+        (folder / "Shaders").mkdir()
+        (folder / "Shaders" / "GPUAnimUnlit.shader").write_text("Shader \"x\" {}")
+
+
+# (id, arguments after BUNDLE (BUNDLE itself for a missing one), words the line must hold)
+BAD_INPUT = [
+    ("out-is-a-folder", ["--clip", "Wave", "--times", "0", "--out", "folder"], ["--out", "folder", "is a folder"]),
+    ("out-in-a-missing-folder", ["--clip", "Wave", "--times", "0", "--out", "no/such/x.npy"],
+     ["--out", "no/such/x.npy", "does not exist"]),
+    ("out-without-npy", ["--clip", "Wave", "--times", "0", "--out", "out"], ["--out", "out", ".npy"]),
+    ("times-nan-inf", ["--clip", "Wave", "--times", "nan,inf", "--out", "x.npy"], ["--times", "nan", "finite"]),
+    ("times-inf", ["--clip", "Wave", "--times", "0,inf", "--out", "x.npy"], ["--times", "inf", "finite"]),
+    ("times-minus-inf", ["--clip", "Wave", "--times", "-inf", "--out", "x.npy"], ["--times", "-inf", "finite"]),
+    ("times-empty", ["--clip", "Wave", "--times", "", "--out", "x.npy"], ["--times", "''", "not a number"]),
+    ("times-commas", ["--clip", "Wave", "--times", ",,", "--out", "x.npy"], ["--times", "not a number"]),
+    ("times-not-a-number", ["--clip", "Wave", "--times", "abc", "--out", "x.npy"], ["--times", "'abc'", "not a number"]),
+    ("unknown-clip", ["--clip", "Jump", "--times", "0", "--out", "x.npy"], ["--clip", "no clip 'Jump'", "Wave"]),
+    ("copies-0", ["--clip", "Wave", "--times", "0", "--copies", "0", "--out", "x.npy"], ["--copies", "0", "1", str(MAX_COPIES)]),
+    ("copies-negative", ["--clip", "Wave", "--times", "0", "--copies", "-3", "--out", "x.npy"],
+     ["--copies", "-3", str(MAX_COPIES)]),
+    ("copies-above-the-limit", ["--clip", "Wave", "--times", "0", "--copies", str(MAX_COPIES + 1), "--out", "x.npy"],
+     ["--copies", str(MAX_COPIES + 1), str(MAX_COPIES)]),
+    ("copies-100000", ["--clip", "Wave", "--times", "0", "--copies", "100000", "--out", "x.npy"],
+     ["--copies", "100000", str(MAX_COPIES)]),
+    ("copies-not-a-number", ["--clip", "Wave", "--times", "0", "--copies", "two", "--out", "x.npy"], ["--copies", "'two'"]),
+    ("bundle-missing", ["nope", "--clip", "Wave", "--times", "0", "--out", "x.npy"], ["nope", "manifest.json"]),
+    ("unknown-pass", ["--clip", "Wave", "--times", "0", "--pass", "Bogus", "--out", "x.npy"],
+     ["--pass", "no pass 'Bogus'", "Unlit", "ShadowCaster"]),
+    ("unknown-pipeline", ["--clip", "Wave", "--times", "0", "--pipeline", "hdrp", "--out", "x.npy"], ["--pipeline", "hdrp"]),
+    ("package-without-anything", ["--clip", "Wave", "--times", "0", "--package", "empty", "--out", "x.npy"],
+     ["--package", "empty", "package.json"]),
+    ("package-without-shaders", ["--clip", "Wave", "--times", "0", "--package", "noshaders", "--out", "x.npy"],
+     ["--package", "noshaders", "Shaders/GPUAnimUnlit.shader"]),
+    ("package-missing", ["--clip", "Wave", "--times", "0", "--package", "gone", "--out", "x.npy"],
+     ["--package", "gone", "no such folder"]),
+    ("offset-step-two-numbers", ["--clip", "Wave", "--times", "0", "--offset-step", "1,2", "--out", "x.npy"],
+     ["--offset-step", "'1,2'", "X,Y,Z"]),
+    ("offset-step-nan", ["--clip", "Wave", "--times", "0", "--offset-step", "0,nan,0", "--out", "x.npy"],
+     ["--offset-step", "nan"]),
+    ("fade-step-nan", ["--clip", "Wave", "--times", "0", "--fade-step", "nan", "--out", "x.npy"], ["--fade-step", "nan"]),
+    ("anim-step-minus-inf", ["--clip", "Wave", "--times", "0", "--anim-step", "-inf", "--out", "x.npy"],
+     ["--anim-step", "-inf"]),
+    ("times-missing", ["--clip", "Wave", "--out", "x.npy"], ["--times", "required"]),
+]
+
+
+@pytest.mark.parametrize("args, words", [(a, w) for _, a, w in BAD_INPUT], ids=[i for i, _, _ in BAD_INPUT])
+def test_gpuanim_play_refuses_bad_input_in_one_line(small, tmp_path, args, words):
+    (tmp_path / "folder").mkdir()
+    (tmp_path / "folder" / "kept.txt").write_text("kept")
+    write_package(tmp_path / "noshaders", shaders=False)
+    (tmp_path / "empty").mkdir()
+    if args[0] != "nope":
+        args = [small] + args
+    before = tree(tmp_path, small)
+    line = assert_one_line_error(play(args, tmp_path), *words)
+    assert '"' not in line, "stray quotes (a KeyError repr?): " + line
+    assert tree(tmp_path, small) == before, "a refused run changed files"
+
+
+def test_out_in_a_missing_folder_is_refused_before_the_bundle_is_read(tmp_path):
+    # The bundle does not exist either: the --out check comes first, before any rendering.
+    result = play(["nope", "--clip", "Wave", "--times", "0", "--out", "no/such/x.npy"], tmp_path)
+    assert_one_line_error(result, "--out", "no/such")
+    assert sorted(tmp_path.iterdir()) == []
+
+
+def test_package_with_a_shader_but_no_include_stubs_names_them(small, tmp_path, monkeypatch):
+    import gpuanim.shaders as shaders
+    write_package(tmp_path / "partial", shaders=True)
+    (tmp_path / "partial" / "Shaders" / "GPUAnimUnlitURP.shader").write_text("Shader \"y\" {}")
+    monkeypatch.setattr(shaders, "INSTALLED", tmp_path / "not-installed")
+    with pytest.raises(shaders.ShaderError, match=r"partial: no stand-ins for Unity's includes"):
+        shaders.find_package(tmp_path / "partial")
+
+
+def test_negative_times_list_works_and_matches_the_player(small, tmp_path):
+    result = play([small, "--clip", "Wave", "--times", "-0.5,-100", "--out", "neg.npy"], tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "wrote neg.npy: 2x%dx3 positions (times x vertices x xyz) from the builtin Unlit pass" \
+        % SMALL_VERTICES
+    got = np.load(tmp_path / "neg.npy")
+    with Compiler() as compiler:
+        expected = Player(small, "Wave", compiler=compiler).run([-0.5, -100.0]).positions[:, 0, 0]
+    np.testing.assert_array_equal(got, expected)
+    # The same list given as --times=...: the same file.
+    again = play([small, "--clip", "Wave", "--times=-0.5,-100", "--out", "again.npy"], tmp_path)
+    assert again.returncode == 0, again.stderr
+    np.testing.assert_array_equal(np.load(tmp_path / "again.npy"), got)
+
+
+def test_success_message_names_the_file_and_the_shape_it_holds(small, tmp_path):
+    (tmp_path / "x.npy").write_bytes(b"old")  # replaced
+    one = play([small, "--clip", "Wave", "--times", "0,0.25,0.5", "--out", "x.npy"], tmp_path)
+    assert one.returncode == 0, one.stderr
+    assert one.stdout.startswith("wrote x.npy: 3x%dx3 positions (times x vertices x xyz)" % SMALL_VERTICES), one.stdout
+    assert np.load(tmp_path / "x.npy").shape == (3, SMALL_VERTICES, 3)
+    trail = play([small, "--clip", "Wave", "--times", "0,0.5", "--copies", "4", "--display", "trail", "--out",
+                  tmp_path / "trail.npy"], tmp_path)
+    assert trail.returncode == 0, trail.stderr
+    assert trail.stdout.startswith("wrote %s: 2x4x%dx3 positions (times x copies x vertices x xyz)"
+                                   % (tmp_path / "trail.npy", SMALL_VERTICES)), trail.stdout
+    assert np.load(tmp_path / "trail.npy").shape == (2, 4, SMALL_VERTICES, 3)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["trail.npy", "x.npy"], "a partial file was left behind"
+
+
+def test_the_copies_limit_itself_is_accepted(small, tmp_path):
+    result = play([small, "--clip", "Wave", "--times", "0.3", "--copies", str(MAX_COPIES), "--display", "trail",
+                   "--anim-step", "0.01", "--out", "most.npy"], tmp_path)
+    assert result.returncode == 0, result.stderr
+    positions = np.load(tmp_path / "most.npy")
+    assert positions.shape == (1, MAX_COPIES, SMALL_VERTICES, 3) and np.isfinite(positions).all()
+    assert np.abs(positions[0, -1] - positions[0, 0]).max() > 0  # the last copy is 0.31 s behind
+
+
+def test_copies_limit_is_the_bakes_limit():
+    """gpuanim-play's --copies limit is IndexFormatRule.MaxCopies, the most a baked mesh holds."""
+    import re
+    source = (CHECKOUT / "Runtime" / "Core" / "IndexFormatRule.cs").read_text(encoding="utf-8")
+    assert int(re.search(r"const int MaxCopies = (\d+);", source).group(1)) == MAX_COPIES
+
+
+def test_package_option_runs_the_named_checkout(small, tmp_path):
+    default = play([small, "--clip", "Wave", "--times", "0.4", "--out", "default.npy"], tmp_path)
+    named = play([small, "--clip", "Wave", "--times", "0.4", "--package", CHECKOUT, "--out", "named.npy"], tmp_path)
+    assert default.returncode == 0 and named.returncode == 0, default.stderr + named.stderr
+    np.testing.assert_array_equal(np.load(tmp_path / "default.npy"), np.load(tmp_path / "named.npy"))
+
+
+def test_a_copy_away_from_any_checkout_without_installed_shaders_says_so(small, tmp_path):
+    """The module copied outside the checkout with no gpuanim/_package: --help works, a run says in
+    one line that no shaders are found and names --package; with --package it runs."""
+    lib = tmp_path / "lib"
+    shutil.copytree(PYTHON_ROOT / "gpuanim", lib / "gpuanim",
+                    ignore=shutil.ignore_patterns("__pycache__", "_package"))
+    work = tmp_path / "work"
+    work.mkdir()
+    env = dict(os.environ, PYTHONPATH=str(lib))
+
+    def run(args):
+        return subprocess.run([sys.executable, "-m", "gpuanim.play"] + [str(a) for a in args], cwd=str(work),
+                              capture_output=True, text=True, env=env, timeout=300)
+
+    helped = run(["--help"])
+    assert helped.returncode == 0 and "--package DIR" in helped.stdout, helped.stderr
+    lost = run([small, "--clip", "Wave", "--times", "0", "--out", "x.npy"])
+    assert_one_line_error(lost, "shaders are not found", "--package")
+    assert list(work.iterdir()) == []
+    found = run([small, "--clip", "Wave", "--times", "0", "--package", CHECKOUT, "--out", "x.npy"])
+    assert found.returncode == 0, found.stderr
+    assert np.load(work / "x.npy").shape == (1, SMALL_VERTICES, 3)
+
+
+def test_gpuanim_play_leaves_no_temp_folder(small, tmp_path):
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    env = dict(os.environ, TMPDIR=str(temp))
+    ok = play([small, "--clip", "Wave", "--times", "0", "--out", tmp_path / "x.npy"], tmp_path, env)
+    assert ok.returncode == 0, ok.stderr
+    refused = play([small, "--clip", "Nope", "--times", "0", "--out", tmp_path / "y.npy"], tmp_path, env)
+    assert refused.returncode == 2, refused.stderr
+    assert sorted(p.name for p in temp.iterdir()) == [], "left in the temp folder"
+
+
+def test_compiler_removes_its_temp_folder(tmp_path, monkeypatch):
+    import gc
+    import tempfile
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    with Compiler() as compiler:
+        work = compiler.work
+        assert work.parent == tmp_path and work.name.startswith("gpuanim-shaders-") and work.is_dir()
+    assert not work.exists()
+    dropped = Compiler()
+    work = dropped.work
+    del dropped
+    gc.collect()
+    assert not work.exists(), "a garbage-collected compiler left its temp folder"
+    given = tmp_path / "given"
+    Compiler(given).close()
+    assert given.is_dir(), "a work folder the caller gave was removed"
+    assert [p.name for p in tmp_path.iterdir()] == ["given"]
