@@ -8,6 +8,7 @@
   of each clip (the failing clips first).
 """
 
+from dataclasses import dataclass
 from pathlib import Path
 from typing import List, Optional
 
@@ -105,15 +106,25 @@ def heatmap(report: BundleReport, index: int) -> Image.Image:
     alpha = np.where(np.isnan(steps_s), 0.0, alpha)[..., None]
     pixels = (1 - alpha) * grey_s[..., None] + alpha * rgb
     body = Image.fromarray(np.clip(pixels[::-1], 0, 255).astype(np.uint8), "RGB")  # row 0 at bottom
-    left, top, right, bottom = 150, 40, 20, 70
+    over = int(np.count_nonzero(steps > 0.5))
+    title = f"{m.name}: map {m.maps[index].name}, {width} x {height} texels; {over} texel(s) over the bound"
+    worst = worst_texel(report, index)
+    if worst is not None and over:
+        title += "; worst " + worst.describe()
+    left, right, bottom = 150, 20, 70
     right = max(right, MIN_WIDTH - left - body.width)
+    title_width = body.width + left + right - 24
+    top = 22 + d.wrapped_height(title, title_width, 14, 3)
     image = Image.new("RGB", (body.width + left + right, body.height + top + bottom), d.BACKGROUND)
     image.paste(body, (left, top))
     draw = ImageDraw.Draw(image)
-    over = int(np.count_nonzero(steps > 0.5))
-    d.text(draw, (left, 12), f"{m.name}: map {m.maps[index].name}, {width} x {height} texels; "
-                             f"{over} texel(s) over the bound", 14,
-           d.FAIL_COLOUR if over else d.PASS_COLOUR)
+    d.wrapped(draw, (12, 10), title, title_width, 14, d.FAIL_COLOUR if over else d.PASS_COLOUR, 3)
+    if worst is not None and over:
+        # A ring around the worst texel: one bad texel of a wide map is a dot a few pixels wide.
+        cx = left + _scaled(worst.x, width, fx)
+        cy = top + body.height - 1 - _scaled(worst.y, height, fy)
+        for radius, colour in ((11, d.INK), (9, (255, 255, 255))):
+            draw.ellipse([cx - radius, cy - radius, cx + radius, cy + radius], outline=colour, width=2)
     for clip in (c for c in m.clips if c.map == index):
         y0 = top + body.height - int(clip.first_row * body.height / height)
         y1 = top + body.height - int((clip.first_row + clip.frames * clip.rows_per_frame)
@@ -122,6 +133,48 @@ def heatmap(report: BundleReport, index: int) -> Image.Image:
         d.text(draw, (left - 12, (y0 + y1) / 2), clip.name[:20], 12, anchor="rm")
     _legend(draw, (left, top + body.height + 16), min(body.width, 420))
     return image
+
+
+@dataclass
+class WorstTexel:
+    """The texel of a map set with the largest error: its place and what it holds."""
+
+    x: int
+    y: int
+    steps: float
+    clip: str
+    frame: int
+    vertex: int
+
+    def describe(self) -> str:
+        return (f"at texel ({self.x}, {self.y}): clip {self.clip}, frame {self.frame}, "
+                f"vertex {self.vertex}, {self.steps:.3g} steps")
+
+
+def worst_texel(report: BundleReport, index: int) -> Optional[WorstTexel]:
+    """The texel of map set ``index`` with the largest error, and the clip, frame and vertex
+    it holds; None when no texel holds a vertex."""
+    steps = report.texel_steps[index]
+    if np.all(np.isnan(steps)):
+        return None
+    filled = np.where(np.isnan(steps), -np.inf, steps)
+    y, x = np.unravel_index(int(np.argmax(filled)), steps.shape)
+    width = steps.shape[1]
+    for clip in report.manifest.clips:
+        rows = clip.frames * clip.rows_per_frame
+        if clip.map == index and clip.first_row <= y < clip.first_row + rows:
+            frame, row = divmod(int(y) - clip.first_row, clip.rows_per_frame)
+            return WorstTexel(int(x), int(y), float(steps[y, x]), clip.name, frame, row * width + int(x))
+    return None
+
+
+def _scaled(i: int, n: int, f: float) -> float:
+    """The centre, in picture pixels, of texel ``i`` of ``n`` after `_resample` by ``f``."""
+    if f >= 1:
+        return (i + 0.5) * int(f)
+    target = max(1, int(n * f))
+    edges = np.linspace(0, n, target + 1).astype(int)
+    return int(np.searchsorted(edges, i, side="right")) - 1 + 0.5
 
 
 def contact_sheet(report: BundleReport) -> Image.Image:

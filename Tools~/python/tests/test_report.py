@@ -148,3 +148,33 @@ def test_report_folder_ownership(tmp_path):
         assert refused is not None and refused.path == page
         assert refused.message == ("was not written by gpuanim-check; nothing was written; "
                                    "choose a new or empty --report folder, or remove the file")
+
+
+def test_heatmap_rings_and_names_one_bad_texel_of_a_wide_wrapped_map(tmp_path, rng):
+    """A single bad texel in a 1500-texel-wide map is pooled into a dot a pixel or two wide:
+    the picture rings it and its title names the texel, clip, frame and vertex (review: one bad
+    texel in a 14000 x 60 map was nearly invisible)."""
+    from gpuanim.manifest import load_manifest
+    from gpuanim.pictures import heatmap, worst_texel
+
+    clips = random_clips(rng, vertices=3000, frames=(4, 6))
+    fake = make_bundle(tmp_path / "b", clips, "rgb24", "atlas", max_width=1500)
+    m = load_manifest(fake.path)
+    run = next(c for c in m.clips if c.name == "Run")
+    assert run.rows_per_frame == 2
+    # Frame 3 of Run, vertex 1500 + 1234: row 1 of that frame, column 1234.
+    y, x = run.first_row + 3 * 2 + 1, 1234
+    texels = np.asarray(Image.open(fake.path / m.maps[0].files[0]).convert("RGB")).copy()
+    texels[m.maps[0].height - 1 - y, x, 1] ^= 0x40
+    Image.fromarray(texels).save(fake.path / m.maps[0].files[0])
+    report = check_bundle(fake.path)
+    assert not report.passed
+    worst = worst_texel(report, 0)
+    assert (worst.x, worst.y, worst.clip, worst.frame, worst.vertex) == (x, y, "Run", 3, 1500 + 1234)
+    picture = np.asarray(heatmap(report, 0).convert("RGB"))
+    good = np.asarray(heatmap(check_bundle(make_bundle(tmp_path / "g", clips, "rgb24", "atlas",
+                                                       max_width=1500).path), 0).convert("RGB"))
+    white = lambda p: np.count_nonzero(np.all(p == 255, axis=2))
+    assert white(picture) > white(good) + 40, "a white ring marks the bad texel"
+    assert worst.describe() == f"at texel ({x}, {y}): clip Run, frame 3, vertex {1500 + 1234}, " \
+                               f"{worst.steps:.3g} steps"
