@@ -1,4 +1,5 @@
-"""Candidate causes in the stored values: sRGB conversion, clipping, sampler params.
+"""Candidate causes in the stored values: sRGB conversion, clipping, sampler params, and
+texels read in the wrong places (a flipped map, swapped channels or byte files).
 
 Each function takes a failing clip's `ClipData` and returns `Trial`s: the
 error once the candidate is undone, against the bound that leaves.
@@ -149,3 +150,35 @@ def _bounds_params(m, data: ClipData) -> List[Trial]:
 
 def _vec(values) -> str:
     return "[" + ", ".join(f"{float(v):.6g}" for v in values) + "]"
+
+
+def map_order(bundle: BundleData, data: ClipData) -> List[Trial]:
+    """The map's texels hold the right values in the wrong places or channels.
+
+    Three faults of image code around a bake, each undone by reading the map the
+    other way and decoding again, with the clip's own bound:
+
+    - ``flipped``: rows upside down (texel row ``y`` holds row ``H - 1 - y``):
+      PNG stores rows top first, Unity's textures bottom first;
+    - ``channels``: red and blue swapped (BGR image libraries, System.Drawing);
+    - ``hi-lo``: ``rgb24x2``'s high and low byte files swapped.
+    """
+    m = bundle.manifest
+    maps = bundle.maps[data.clip.map]
+    height = m.maps[data.clip.map].height
+    y, x = data.address
+    flipped = [np.asarray(file[height - 1 - y, x[None, :], :3], np.float64) for file in maps]
+    variants = [("flipped", flipped, "the map is upside down: read with its rows flipped "
+                                     "(texel row y as row H - 1 - y) it decodes to the reference"),
+                ("channels", [t[..., ::-1] for t in data.texels],
+                 "the map's red and blue channels are swapped (BGR): read as RGB it decodes to "
+                 "the reference")]
+    if len(data.texels) == 2:
+        variants.append(("hi-lo", data.texels[::-1], "the high- and low-byte files of the map "
+                                                      "set are swapped: read the other way round "
+                                                      "they decode to the reference"))
+    trials = []
+    for cause, texels, text in variants:
+        after = to_positions(m, stored_units(m, texels))
+        trials.append(Trial(cause, text, np.abs(after - data.reference), data.bound, data.step()))
+    return trials

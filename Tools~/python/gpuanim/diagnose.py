@@ -44,6 +44,14 @@ CAUSES: Dict[str, tuple] = {
     "sampler-params": ("wrong sampler params",
                        "write the offset and scale the maps were encoded with (re-bake, or "
                        "re-export the manifest with the maps)"),
+    "flipped": ("map flipped vertically",
+                "write texel row 0 at the bottom of the texture, as Unity does (PNG row r holds "
+                "texel row H - 1 - r); do not flip the image on export or import"),
+    "channels": ("red and blue swapped",
+                 "write the map as RGB, not BGR (System.Drawing and some image libraries order "
+                 "channels BGR)"),
+    "hi-lo": ("high and low bytes swapped",
+              "list the high-byte file first in maps[].files, then the low-byte file"),
 }
 
 # Diagnoses look at most this many vertex-frames of a clip (whole frames, evenly
@@ -51,7 +59,8 @@ CAUSES: Dict[str, tuple] = {
 DIAGNOSIS_VERTEX_FRAMES = 50_000
 
 CANDIDATES = (causes_layout.vertex_order, causes_stored.srgb, causes_layout.half_texel,
-              causes_layout.half_frame, causes_stored.clipped, causes_stored.sampler_params)
+              causes_layout.half_frame, causes_stored.clipped, causes_stored.sampler_params,
+              causes_stored.map_order)
 
 
 @dataclass

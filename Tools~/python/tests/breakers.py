@@ -69,3 +69,29 @@ def wrong_scale(bundle: FakeBundle, factor=1.01) -> None:
     """The manifest's sampler scale off by a factor (a hand-edited or stale manifest)."""
     bundle.edit_manifest(lambda d: d["samplerParams"].update(
         scale=[s * factor for s in d["samplerParams"]["scale"]]))
+
+
+def flipped_map(bundle: FakeBundle) -> None:
+    """Every map file upside down: rows written top first (a PNG written without the flip)."""
+    for name in [f for m in bundle.manifest()["maps"] for f in m["files"]]:
+        path = bundle.path / name
+        if path.suffix == ".npy":
+            np.save(path, np.load(path)[::-1])
+        else:
+            Image.fromarray(np.asarray(Image.open(path))[::-1]).save(path)
+
+
+def bgr_map(bundle: FakeBundle) -> None:
+    """Every PNG map with red and blue swapped (a BGR image library)."""
+    for path in bundle.path.glob("*.png"):
+        Image.fromarray(np.ascontiguousarray(np.asarray(Image.open(path).convert("RGB"))[..., ::-1])).save(path)
+
+
+def swapped_hi_lo(bundle: FakeBundle) -> None:
+    """rgb24x2: the high- and low-byte files exchanged."""
+    for m in bundle.manifest()["maps"]:
+        hi, lo = (bundle.path / f for f in m["files"])
+        tmp = hi.with_suffix(".tmp")
+        hi.rename(tmp)
+        lo.rename(hi)
+        tmp.rename(lo)

@@ -32,14 +32,17 @@ def _broken(kind, tmp_path, rng, precision):
      "half-texel-rows": lambda: breakers.half_texel(fake, dx=0, dy=-1),
      "half-texel-both": lambda: breakers.half_texel(fake, dx=1, dy=1),
      "sampler-params": lambda: breakers.wrong_scale(fake, 1.01),
-     "sampler-params-small": lambda: breakers.wrong_scale(fake, 0.995)}[kind]()
+     "sampler-params-small": lambda: breakers.wrong_scale(fake, 0.995),
+     "flipped": lambda: breakers.flipped_map(fake),
+     "channels": lambda: breakers.bgr_map(fake)}[kind]()
     return fake
 
 
 KINDS = {"vertex-order": "vertex-order", "half-frame": "half-frame", "clipped": "clipped",
          "srgb": "srgb", "srgb-back": "srgb", "half-texel": "half-texel",
          "half-texel-rows": "half-texel", "half-texel-both": "half-texel",
-         "sampler-params": "sampler-params", "sampler-params-small": "sampler-params"}
+         "sampler-params": "sampler-params", "sampler-params-small": "sampler-params",
+         "flipped": "flipped", "channels": "channels"}
 
 
 @pytest.mark.parametrize("precision", BYTE_PRECISIONS)
@@ -60,6 +63,21 @@ def test_broken_bundle_gets_its_diagnosis(tmp_path, rng, kind, precision):
 def test_half_precision_diagnoses(tmp_path, rng, kind):
     report = check_bundle(_broken(kind, tmp_path, rng, "half").path)
     assert [[d.cause for d in c.diagnoses] for c in report.clips] == [[kind], [kind]]
+
+
+def test_swapped_high_and_low_byte_files(tmp_path, rng):
+    fake = make_bundle(tmp_path / "b", random_clips(rng), "rgb24x2", layout="atlas")
+    breakers.swapped_hi_lo(fake)
+    report = check_bundle(fake.path)
+    assert [[(d.cause, d.explained) for d in c.diagnoses] for c in report.clips] == [[("hi-lo", True)]] * 2
+    assert report.clips[0].diagnoses[0].title == "high and low bytes swapped"
+
+
+def test_flipped_half_map(tmp_path, rng):
+    fake = make_bundle(tmp_path / "b", random_clips(rng), "half", layout="atlas")
+    breakers.flipped_map(fake)
+    report = check_bundle(fake.path)
+    assert [[d.cause for d in c.diagnoses] for c in report.clips] == [["flipped"]] * 2
 
 
 def test_half_texel_in_a_half_map(tmp_path, rng):
