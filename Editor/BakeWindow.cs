@@ -90,6 +90,7 @@ namespace GPUAnimBaker.Editor
             precision = (Precision)EditorGUILayout.EnumPopup("Precision", precision);
             layout = (Layout)EditorGUILayout.EnumPopup("Layout", layout);
             maxWidth = EditorGUILayout.IntField("Max map width", maxWidth);
+            maxHeight = EditorGUILayout.IntField("Max map height", maxHeight);
             // Off: a vertex more than 100 times the clip's size from the rest is refused (FarVertices).
             allowFarVertices = EditorGUILayout.Toggle("Allow far vertices", allowFarVertices);
 

@@ -9,6 +9,7 @@ namespace GPUAnimBaker.Editor
         [SerializeField] Precision precision = Precision.Rgb24;
         [SerializeField] Layout layout = Layout.PerClip;
         [SerializeField] int maxWidth = LayoutPlan.DefaultMaxWidth;
+        [SerializeField] int maxHeight = LayoutPlan.DefaultMaxHeight;
         [SerializeField] bool allowFarVertices;
         [SerializeField] int copies = 1;
         [SerializeField] Vector3 trailOffset;
@@ -31,6 +32,7 @@ namespace GPUAnimBaker.Editor
             request.Maps.Precision = precision;
             request.Maps.Layout = layout;
             request.Maps.MaxWidth = maxWidth;
+            request.Maps.MaxHeight = maxHeight;
             request.Maps.AllowFarVertices = allowFarVertices;
             request.Mesh.Copies = copies;
             request.Mesh.Keep = keep;

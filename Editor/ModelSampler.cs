@@ -37,6 +37,7 @@ namespace GPUAnimBaker.Editor
                 sampled.Input.Settings.Precision = settings.Precision;
                 sampled.Input.Settings.Layout = settings.Layout;
                 sampled.Input.Settings.MaxWidth = settings.MaxWidth;
+                sampled.Input.Settings.MaxHeight = settings.MaxHeight;
                 sampled.Input.Settings.SampleRate = plan.SampleRate;
                 sampled.Input.Source.Tool = SourceTool;
                 sampled.Input.Source.Input = source.Facts.AssetPath;

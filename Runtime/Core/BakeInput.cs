@@ -29,6 +29,9 @@ namespace GPUAnimBaker
         public Layout Layout = Layout.PerClip;
         public int MaxWidth = LayoutPlan.DefaultMaxWidth;
 
+        /// <summary>The tallest a map may be; an atlas continues in another map set beyond it.</summary>
+        public int MaxHeight = LayoutPlan.DefaultMaxHeight;
+
         /// <summary>Sample-rate override the frames were taken at; 0 when each clip's frame rate was used.</summary>
         public float SampleRate;
 

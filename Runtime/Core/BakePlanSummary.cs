@@ -34,7 +34,10 @@ namespace GPUAnimBaker
             var meshBytes = MeshBytes(request, plan);
             text.AppendLine($"Mesh: {(long)layout.VertexCount * mesh.Copies} vertices, keeps {MeshChannelNames.Describe(mesh.Keep)} " +
                             $"(uv3 = vertex id, copy), about {Bytes(meshBytes)}");
-            text.AppendLine($"Memory: maps {Bytes(layout.TextureBytes)} + mesh {Bytes(meshBytes)} = {Bytes(layout.TextureBytes + meshBytes)}");
+            text.AppendLine($"Memory: maps {Bytes(layout.TextureBytes)} + mesh {Bytes(meshBytes)} = {Bytes(layout.TextureBytes + meshBytes)}" +
+                            (layout.GpuTextureBytes != layout.TextureBytes
+                                ? $"; on the GPU maps {Bytes(layout.GpuTextureBytes)} (most GPUs store RGB24 as 4 bytes a texel)"
+                                : ""));
             text.AppendLine("Files:");
             foreach (var output in plan.Outputs)
             {

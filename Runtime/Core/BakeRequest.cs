@@ -54,7 +54,7 @@ namespace GPUAnimBaker
             }
             try
             {
-                plan.Layout = LayoutPlan.Create(plan.ModelName, Maps.Precision, Maps.Layout, Model.VertexCount, Maps.MaxWidth, names, frames);
+                plan.Layout = LayoutPlan.Create(plan.ModelName, Maps.Precision, Maps.Layout, Model.VertexCount, Maps.MaxWidth, Maps.MaxHeight, names, frames);
             }
             catch (BakeException e)
             {

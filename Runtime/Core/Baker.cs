@@ -28,7 +28,7 @@ namespace GPUAnimBaker
                 frames.Add(clip.Frames.Count);
             }
             var settings = input.Settings;
-            var plan = LayoutPlan.Create(input.Name, settings.Precision, settings.Layout, vertexCount, settings.MaxWidth, names, frames);
+            var plan = LayoutPlan.Create(input.Name, settings.Precision, settings.Layout, vertexCount, settings.MaxWidth, settings.MaxHeight, names, frames);
 
             var bounds = Bounds3.Empty;
             foreach (var clip in input.Clips)

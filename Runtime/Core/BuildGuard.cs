@@ -74,5 +74,27 @@ namespace GPUAnimBaker
             if (!mask.HasValue || uvChannel < 0 || uvChannel > 3) return false;
             return (mask.Value & (TexCoord0Flag << uvChannel)) != 0;
         }
+
+        /// <summary>Most objects a static-batching message names.</summary>
+        public const int MaxListed = 5;
+
+        /// <summary>
+        /// The message that fails a build of <paramref name="scenePath"/> whose renderers drawn with a GPU
+        /// animation material are Batching Static, or null when none is. Static batching combines
+        /// meshes in world space, so the shader's object-space positions from the map would be drawn
+        /// at the combined mesh's identity transform: the objects would stand at the world origin.
+        /// The shaders' DisableBatching tag stops dynamic batching only.
+        /// </summary>
+        public static string StaticBatchingProblem(string scenePath, IList<string> objectPaths)
+        {
+            if (objectPaths == null || objectPaths.Count == 0) return null;
+            var listed = new List<string>();
+            for (var i = 0; i < objectPaths.Count && i < MaxListed; i++) listed.Add(objectPaths[i]);
+            var more = objectPaths.Count > MaxListed ? $" and {objectPaths.Count - MaxListed} more" : "";
+            return $"{scenePath}: {objectPaths.Count} renderer(s) drawn with a GPU Anim Baker material are Batching Static " +
+                   $"({string.Join(", ", listed.ToArray())}{more}). Static batching moves a mesh into world space, and the " +
+                   "shader would then draw the animation at the world origin; untick Static > Batching Static on them (GPU " +
+                   "instancing batches them instead)";
+        }
     }
 }

@@ -64,7 +64,7 @@ namespace GPUAnimBaker
                 .Value("toolVersion", input.Source.ToolVersion)
                 .Value("input", input.Source.Input)
                 .EndObject();
-            json.BeginObject("settings").Value("maxWidth", plan.MaxWidth);
+            json.BeginObject("settings").Value("maxWidth", plan.MaxWidth).Value("maxHeight", plan.MaxHeight);
             if (input.Settings.SampleRate > 0f) json.Value("sampleRate", input.Settings.SampleRate);
             if (input.Settings.AllowFarVertices) json.Value("allowFarVertices", true);
             json.EndObject();

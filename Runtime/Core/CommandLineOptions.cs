@@ -15,6 +15,7 @@ namespace GPUAnimBaker
             "  -gpuanim-precision rgb24|rgb24-axis|rgb24x2|half   (default rgb24)\n" +
             "  -gpuanim-layout per-clip|atlas          (default per-clip)\n" +
             "  -gpuanim-max-width N                    (default 2048)\n" +
+            "  -gpuanim-max-height N                   tallest map; an atlas continues in another map set beyond it (default 4096)\n" +
             "  -gpuanim-copies N                       afterimage copies, 1 = no trail (default 1)\n" +
             "  -gpuanim-trail-offset X,Y,Z             largest offset between two copies, for bounds (default 0,0,0)\n" +
             "  -gpuanim-keep normals,uv,...|none       mesh channels to keep (default uv)\n" +
@@ -74,6 +75,9 @@ namespace GPUAnimBaker
                         break;
                     case "-gpuanim-max-width":
                         options.Maps.MaxWidth = Int(name, value);
+                        break;
+                    case "-gpuanim-max-height":
+                        options.Maps.MaxHeight = Int(name, value);
                         break;
                     case "-gpuanim-copies":
                         options.Mesh.Copies = Int(name, value);

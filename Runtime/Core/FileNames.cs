@@ -61,10 +61,11 @@ namespace GPUAnimBaker
         }
 
         /// <summary>
-        /// Map (texture) name: <c>model_clip_AnimMap_MODE</c> per clip, <c>model_Atlas_AnimMap_MODE</c> for the atlas.
+        /// Map (texture) name: <c>model_clip_AnimMap_MODE</c> per clip, <c>model_Atlas_AnimMap_MODE</c> for the atlas
+        /// (<c>model_Atlas2_AnimMap_MODE</c>, <c>Atlas3</c>, ... for the map sets an atlas continues in past the max height).
         /// </summary>
-        public static string MapName(string model, string clipOrNull, Precision precision) =>
-            Sanitize(model) + "_" + (clipOrNull == null ? "Atlas" : Sanitize(clipOrNull)) + "_AnimMap_" +
+        public static string MapName(string model, string clipOrNull, Precision precision, string atlasPart = null) =>
+            Sanitize(model) + "_" + (clipOrNull == null ? "Atlas" + atlasPart : Sanitize(clipOrNull)) + "_AnimMap_" +
             precision.ToFileToken();
 
         /// <summary>The files of a map set in a bundle: one, or high then low bytes for rgb24x2.</summary>

@@ -46,37 +46,53 @@ namespace GPUAnimBaker
         /// <summary>Unity's largest texture side.</summary>
         public const int MaxTextureSize = 16384;
 
+        /// <summary>
+        /// The default tallest map: 4096, which every OpenGL ES 3.0 GPU of the last years takes
+        /// (ES 3.0 itself guarantees 2048; many mobile GPUs stop at 4096 or 8192). An atlas that
+        /// would be taller continues in another map set.
+        /// </summary>
+        public const int DefaultMaxHeight = 4096;
+
         public Precision Precision { get; private set; }
         public Layout Layout { get; private set; }
         public int VertexCount { get; private set; }
         public int MaxWidth { get; private set; }
+        public int MaxHeight { get; private set; }
         public int Width { get; private set; }
         public int RowsPerFrame { get; private set; }
         public MapSetPlan[] Maps { get; private set; }
         public ClipPlacement[] Clips { get; private set; }
 
-        /// <summary>Bytes of texture memory all maps take (no mipmaps).</summary>
-        public long TextureBytes
+        /// <summary>Bytes the maps take as stored (3 per RGB24 texel, 8 per RGBAHalf texel; no mipmaps).</summary>
+        public long TextureBytes => MapBytes(Precision == Precision.Half ? 8 : 3);
+
+        /// <summary>
+        /// Bytes the maps take on most GPUs, which have no 3-byte format and expand RGB24 to RGBA32
+        /// when the texture loads (Unity's TextureFormat.RGB24 notes it): 4 per RGB24 texel.
+        /// </summary>
+        public long GpuTextureBytes => MapBytes(Precision == Precision.Half ? 8 : 4);
+
+        long MapBytes(int perTexel)
         {
-            get
-            {
-                var perTexel = Precision == Precision.Half ? 8 : 3;
-                long total = 0;
-                foreach (var map in Maps) total += (long)map.Width * map.Height * perTexel * map.Files.Length;
-                return total;
-            }
+            long total = 0;
+            foreach (var map in Maps) total += (long)map.Width * map.Height * perTexel * map.Files.Length;
+            return total;
         }
 
         /// <summary>
         /// Plans the maps for clips of <paramref name="clipFrames"/> frames each. Vertices wrap over
-        /// several rows when there are more than <paramref name="maxWidth"/>.
+        /// several rows when there are more than <paramref name="maxWidth"/>. No map is taller than
+        /// <paramref name="maxHeight"/>: in atlas layout a clip that would make the map set taller
+        /// starts the next one (<c>Atlas2</c>, <c>Atlas3</c>, ...); a clip taller on its own is refused.
         /// </summary>
         public static LayoutPlan Create(string modelName, Precision precision, Layout layout, int vertexCount,
-            int maxWidth, IList<string> clipNames, IList<int> clipFrames)
+            int maxWidth, int maxHeight, IList<string> clipNames, IList<int> clipFrames)
         {
             if (vertexCount < 1) throw new BakeException(modelName, "the mesh has no vertices");
             if (maxWidth < 1 || maxWidth > MaxTextureSize)
                 throw new BakeException(modelName, $"max width {maxWidth} is out of range; use 1 to {MaxTextureSize} (default {DefaultMaxWidth})");
+            if (maxHeight < 1 || maxHeight > MaxTextureSize)
+                throw new BakeException(modelName, $"max height {maxHeight} is out of range; use 1 to {MaxTextureSize} (default {DefaultMaxHeight})");
             if (clipNames.Count == 0 || clipNames.Count != clipFrames.Count)
                 throw new BakeException(modelName, "no clip to bake; include at least one clip");
             RequireUniqueNames(modelName, clipNames);
@@ -89,6 +105,7 @@ namespace GPUAnimBaker
                 Layout = layout,
                 VertexCount = vertexCount,
                 MaxWidth = maxWidth,
+                MaxHeight = maxHeight,
                 Width = width,
                 RowsPerFrame = rowsPerFrame
             };
@@ -99,25 +116,28 @@ namespace GPUAnimBaker
             for (var i = 0; i < clipNames.Count; i++)
             {
                 if (clipFrames[i] < 1) throw new BakeException(clipNames[i], "the clip has no frames");
+                var rows = (long)clipFrames[i] * rowsPerFrame;
+                if (rows > maxHeight)
+                    throw new BakeException(clipNames[i],
+                        $"the clip's map would be {rows} texels high ({clipFrames[i]} frames of {rowsPerFrame} row(s)), more than the " +
+                        $"max height {maxHeight}; lower the sample rate (fewer frames)" +
+                        (rowsPerFrame > 1 && maxWidth < MaxTextureSize ? ", raise the max width (fewer rows per frame)" : "") +
+                        (maxHeight < MaxTextureSize ? $", or raise the max height (up to {MaxTextureSize}, where every target GPU takes it)" : ", or split the clip"));
                 MapSetPlan map;
                 if (layout == Layout.Atlas)
                 {
-                    if (atlas == null) maps.Add(atlas = NewMap(modelName, null, precision, width));
+                    if (atlas == null || atlas.Height + rows > maxHeight)
+                    {
+                        var part = maps.Count == 0 ? null : (maps.Count + 1).ToString(System.Globalization.CultureInfo.InvariantCulture);
+                        maps.Add(atlas = NewMap(modelName, null, precision, width, part));
+                    }
                     map = atlas;
                 }
                 else
                 {
-                    map = NewMap(modelName, clipNames[i], precision, width);
+                    map = NewMap(modelName, clipNames[i], precision, width, null);
                     maps.Add(map);
                 }
-                var rows = (long)clipFrames[i] * rowsPerFrame;
-                if (map.Height + rows > MaxTextureSize)
-                    throw new BakeException(clipNames[i],
-                        $"the map '{map.Name}' would be {map.Height + rows} texels high, more than Unity's {MaxTextureSize}; " +
-                        (layout == Layout.Atlas
-                            ? "lower the sample rate, use the per-clip layout, or raise the max width"
-                            : "lower the sample rate (fewer frames)" +
-                              (rowsPerFrame > 1 && maxWidth < MaxTextureSize ? ", raise the max width" : "") + " or split the clip"));
                 clips[i] = new ClipPlacement(maps.IndexOf(map), map.Height, clipFrames[i], rowsPerFrame);
                 map.Height += (int)rows;
                 map.Clips.Add(i);
@@ -127,9 +147,9 @@ namespace GPUAnimBaker
             return plan;
         }
 
-        static MapSetPlan NewMap(string model, string clip, Precision precision, int width)
+        static MapSetPlan NewMap(string model, string clip, Precision precision, int width, string atlasPart)
         {
-            var name = FileNames.MapName(model, clip, precision);
+            var name = FileNames.MapName(model, clip, precision, atlasPart);
             var files = FileNames.MapFiles(name, precision);
             foreach (var file in files) FileNames.RequireShortEnough(file, clip ?? model);
             return new MapSetPlan { Name = name, Width = width, Files = files };

@@ -31,6 +31,7 @@ namespace GPUAnimBaker.Tests
             StringAssert.Contains("Fox_Atlas_AnimMap_RGB24: 1728 x 192, 1 texture, 972.0 KiB, bilinear", text);
             StringAssert.Contains("Mesh: 1728 vertices, keeps uv (uv3 = vertex id, copy)", text);
             StringAssert.Contains("Memory: maps 972.0 KiB", text);
+            StringAssert.Contains("on the GPU maps 1.3 MiB (most GPUs store RGB24 as 4 bytes a texel)", text);
             StringAssert.Contains("Assets/Fox/Fox_Atlas_AnimMap_RGB24.asset", text);
             StringAssert.Contains("Assets/Fox/Fox_GPUAnim.prefab", text);
         }

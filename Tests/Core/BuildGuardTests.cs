@@ -63,5 +63,15 @@ namespace GPUAnimBaker.Tests
             Assert.AreEqual(2048f, HalfFloat.ToFloat(HalfFloat.FromFloat(BuildGuard.HalfExactIntegers)));
             Assert.AreNotEqual(2049f, HalfFloat.ToFloat(HalfFloat.FromFloat(BuildGuard.HalfExactIntegers + 1)));
         }
+
+        [Test]
+        public void StaticBatchingProblem_NamesTheSceneAndTheObjects()
+        {
+            Assert.IsNull(BuildGuard.StaticBatchingProblem("Assets/Crowd.unity", new string[0]));
+            var objects = new[] { "Crowd/Soldier 1", "Crowd/Soldier 2", "a", "b", "c", "d", "e" };
+            var message = BuildGuard.StaticBatchingProblem("Assets/Crowd.unity", objects);
+            StringAssert.StartsWith("Assets/Crowd.unity: 7 renderer(s) drawn with a GPU Anim Baker material are Batching Static (Crowd/Soldier 1, Crowd/Soldier 2, a, b, c and 2 more)", message);
+            StringAssert.Contains("untick Static > Batching Static", message);
+        }
     }
 }

@@ -8,7 +8,7 @@ namespace GPUAnimBaker.Tests
         {
             var names = new string[frames.Length];
             for (var i = 0; i < names.Length; i++) names[i] = "Clip" + i;
-            return LayoutPlan.Create("Fox", precision, layout, vertices, maxWidth, names, frames);
+            return LayoutPlan.Create("Fox", precision, layout, vertices, maxWidth, LayoutPlan.DefaultMaxHeight, names, frames);
         }
 
         [Test]
@@ -35,6 +35,7 @@ namespace GPUAnimBaker.Tests
             Assert.AreEqual(new[] { 0, 70, 276 }, new[] { plan.Clips[0].FirstRow, plan.Clips[1].FirstRow, plan.Clips[2].FirstRow });
             Assert.AreEqual(new[] { "Fox_Atlas_AnimMap_RGB24x2_Hi.png", "Fox_Atlas_AnimMap_RGB24x2_Lo.png" }, plan.Maps[0].Files);
             Assert.AreEqual(2L * 100 * 319 * 3, plan.TextureBytes);
+            Assert.AreEqual(2L * 100 * 319 * 4, plan.GpuTextureBytes, "most GPUs store RGB24 as RGBA32");
         }
 
         [Test]
@@ -76,9 +77,35 @@ namespace GPUAnimBaker.Tests
         [Test]
         public void TooTall_ThrowsNamingTheClipAndTheFix()
         {
-            var e = Assert.Throws<BakeException>(() => Plan(Layout.Atlas, 10, 2048, Precision.Rgb24, 16000, 1000));
+            var e = Assert.Throws<BakeException>(() => Plan(Layout.Atlas, 10, 2048, Precision.Rgb24, 4000, 5000));
             Assert.AreEqual("Clip1", e.Subject);
-            StringAssert.Contains("16384", e.Message);
+            StringAssert.Contains("5000 texels high", e.Message);
+            StringAssert.Contains("max height 4096", e.Message);
+            StringAssert.Contains("raise the max height (up to 16384", e.Message);
+            e = Assert.Throws<BakeException>(() =>
+                LayoutPlan.Create("Fox", Precision.Rgb24, Layout.Atlas, 10, 2048, LayoutPlan.MaxTextureSize, new[] { "Run" }, new[] { 16385 }));
+            StringAssert.DoesNotContain("raise the max height", e.Message);
+        }
+
+        [Test]
+        public void Atlas_ContinuesInAnotherMapSetPastTheMaxHeight()
+        {
+            var plan = Plan(Layout.Atlas, 100, 2048, Precision.Rgb24, 3000, 2000, 1500, 596);
+            Assert.AreEqual(new[] { "Fox_Atlas_AnimMap_RGB24", "Fox_Atlas2_AnimMap_RGB24" }, System.Array.ConvertAll(plan.Maps, m => m.Name));
+            Assert.AreEqual(new[] { 3000, 4096 }, System.Array.ConvertAll(plan.Maps, m => m.Height));
+            Assert.AreEqual(new[] { 0, 1, 1, 1 }, System.Array.ConvertAll(plan.Clips, c => c.Map));
+            Assert.AreEqual(new[] { 0, 0, 2000, 3500 }, System.Array.ConvertAll(plan.Clips, c => c.FirstRow));
+            Assert.AreEqual(new[] { 1, 2, 3 }, plan.Maps[1].Clips.ToArray());
+            Assert.AreEqual(LayoutPlan.DefaultMaxHeight, plan.MaxHeight);
+        }
+
+        [TestCase(0)]
+        [TestCase(16385)]
+        public void BadMaxHeight_Throws(int maxHeight)
+        {
+            var e = Assert.Throws<BakeException>(() =>
+                LayoutPlan.Create("Fox", Precision.Rgb24, Layout.Atlas, 10, 2048, maxHeight, new[] { "Run" }, new[] { 4 }));
+            StringAssert.Contains("max height", e.Message);
         }
 
         [TestCase(0)]
@@ -92,7 +119,7 @@ namespace GPUAnimBaker.Tests
         public void ClipNamesThatWriteTheSameFiles_Throw()
         {
             var e = Assert.Throws<BakeException>(() =>
-                LayoutPlan.Create("Fox", Precision.Rgb24, Layout.PerClip, 10, 2048, new[] { "Run!", "run?" }, new[] { 2, 2 }));
+                LayoutPlan.Create("Fox", Precision.Rgb24, Layout.PerClip, 10, 2048, LayoutPlan.DefaultMaxHeight, new[] { "Run!", "run?" }, new[] { 2, 2 }));
             StringAssert.Contains("rename", e.Message);
         }
 
@@ -122,7 +149,7 @@ namespace GPUAnimBaker.Tests
         [Test]
         public void Create_TwoChineseClipNamesOfOneLength_DoNotCollide()
         {
-            var plan = LayoutPlan.Create("狐狸", Precision.Rgb24, Layout.PerClip, 8, 2048, new[] { "跑步", "走路" }, new[] { 4, 4 });
+            var plan = LayoutPlan.Create("狐狸", Precision.Rgb24, Layout.PerClip, 8, 2048, LayoutPlan.DefaultMaxHeight, new[] { "跑步", "走路" }, new[] { 4, 4 });
             Assert.AreEqual("狐狸_跑步_AnimMap_RGB24", plan.Maps[0].Name);
             Assert.AreEqual("狐狸_走路_AnimMap_RGB24", plan.Maps[1].Name);
         }
@@ -131,11 +158,11 @@ namespace GPUAnimBaker.Tests
         public void Create_NameTooLongForAFileName_IsRefusedBeforeWriting()
         {
             var e = Assert.Throws<BakeException>(() =>
-                LayoutPlan.Create("M", Precision.Rgb24, Layout.Atlas, 8, 2048, new[] { new string('x', 300) }, new[] { 4 }));
+                LayoutPlan.Create("M", Precision.Rgb24, Layout.Atlas, 8, 2048, LayoutPlan.DefaultMaxHeight, new[] { new string('x', 300) }, new[] { 4 }));
             StringAssert.Contains("300 bytes long, more than the 255", e.Message);
             StringAssert.Contains("shorten the model or clip name", e.Message);
             e = Assert.Throws<BakeException>(() =>
-                LayoutPlan.Create(new string('m', 240), Precision.Rgb24x2, Layout.PerClip, 8, 2048, new[] { "Run" }, new[] { 4 }));
+                LayoutPlan.Create(new string('m', 240), Precision.Rgb24x2, Layout.PerClip, 8, 2048, LayoutPlan.DefaultMaxHeight, new[] { "Run" }, new[] { 4 }));
             StringAssert.Contains("more than the 255", e.Message);
         }
 
@@ -143,13 +170,13 @@ namespace GPUAnimBaker.Tests
         public void Create_TooTallPerClipMap_DoesNotAdviseThePerClipLayout()
         {
             var e = Assert.Throws<BakeException>(() =>
-                LayoutPlan.Create("M", Precision.Rgb24, Layout.PerClip, 70000, 2048, new[] { "Run" }, new[] { 470 }));
+                LayoutPlan.Create("M", Precision.Rgb24, Layout.PerClip, 70000, 2048, LayoutPlan.MaxTextureSize, new[] { "Run" }, new[] { 470 }));
             StringAssert.Contains("16450 texels high", e.Message);
             StringAssert.DoesNotContain("per-clip layout", e.Message);
             StringAssert.Contains("raise the max width", e.Message);
             e = Assert.Throws<BakeException>(() =>
-                LayoutPlan.Create("M", Precision.Rgb24, Layout.Atlas, 70000, 2048, new[] { "Run" }, new[] { 470 }));
-            StringAssert.Contains("use the per-clip layout", e.Message);
+                LayoutPlan.Create("M", Precision.Rgb24, Layout.Atlas, 70000, 2048, LayoutPlan.MaxTextureSize, new[] { "Run" }, new[] { 470 }));
+            StringAssert.Contains("16450 texels high", e.Message);
         }
     }
 }

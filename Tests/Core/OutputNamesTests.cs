@@ -5,7 +5,7 @@ namespace GPUAnimBaker.Tests
     public class OutputNamesTests
     {
         static LayoutPlan Layout(Precision precision, Layout layout) =>
-            LayoutPlan.Create("Fox", precision, layout, 10, 2048, new[] { "Run", "Walk" }, new[] { 4, 8 });
+            LayoutPlan.Create("Fox", precision, layout, 10, 2048, LayoutPlan.DefaultMaxHeight, new[] { "Run", "Walk" }, new[] { 4, 8 });
 
         [Test]
         public void Folder_NextToTheSourceNamedAfterIt()

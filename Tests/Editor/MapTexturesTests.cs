@@ -15,7 +15,7 @@ namespace GPUAnimBaker.Editor.Tests
         }
 
         static LayoutPlan Plan(Precision precision, int vertices, int maxWidth) =>
-            LayoutPlan.Create("Model", precision, Layout.Atlas, vertices, maxWidth, new[] { "Clip" }, new[] { 4 });
+            LayoutPlan.Create("Model", precision, Layout.Atlas, vertices, maxWidth, LayoutPlan.DefaultMaxHeight, new[] { "Clip" }, new[] { 4 });
 
         [Test]
         public void Create_Rgb24OneRowPerFrame_LinearBilinearClampedNoMipmaps()

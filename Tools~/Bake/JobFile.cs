@@ -53,6 +53,8 @@ namespace GPUAnimBaker.Offline
             new JobKey("layout", "string", LayoutNames.ToName(Layout.PerClip), LayoutNames.AllNames),
             new JobKey("maxWidth", "integer", LayoutPlan.DefaultMaxWidth.ToString(),
                 $"1 to {LayoutPlan.MaxTextureSize}: the widest map row; more vertices wrap over several rows"),
+            new JobKey("maxHeight", "integer", LayoutPlan.DefaultMaxHeight.ToString(),
+                $"1 to {LayoutPlan.MaxTextureSize}: the tallest map; an atlas continues in another map set beyond it"),
             new JobKey("clips", "array", null, "one or more clips, each an object with the keys below"),
         };
 
@@ -143,6 +145,8 @@ namespace GPUAnimBaker.Offline
                     throw Error(layout, "layout", $"unknown layout {layout.Describe()}; use one of {LayoutNames.AllNames}");
                 var maxWidth = root["maxWidth"];
                 if (maxWidth != null) job.Settings.MaxWidth = Integer(maxWidth, "maxWidth", 1, LayoutPlan.MaxTextureSize, LayoutPlan.DefaultMaxWidth);
+                var maxHeight = root["maxHeight"];
+                if (maxHeight != null) job.Settings.MaxHeight = Integer(maxHeight, "maxHeight", 1, LayoutPlan.MaxTextureSize, LayoutPlan.DefaultMaxHeight);
 
                 var clips = root["clips"];
                 if (clips == null) throw Error(root, "clips", "missing; list at least one clip");

@@ -103,7 +103,7 @@ namespace GPUAnimBaker.Offline
 
             var first = new float[job.Clips.Count][];
             for (var c = 0; c < job.Clips.Count; c++) first[c] = ObjReader.ReadPositions(referenceFiles[c][0]);
-            LayoutPlan.Create(job.Name, job.Settings.Precision, job.Settings.Layout, first[0].Length / 3, job.Settings.MaxWidth,
+            LayoutPlan.Create(job.Name, job.Settings.Precision, job.Settings.Layout, first[0].Length / 3, job.Settings.MaxWidth, job.Settings.MaxHeight,
                 job.Clips.Select(c => c.Name).ToList(), referenceFiles.Select(f => f.Length).ToList());
 
             for (var c = 0; c < job.Clips.Count; c++)

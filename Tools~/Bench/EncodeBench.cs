@@ -34,7 +34,7 @@ namespace GPUAnimBaker.Bench
             foreach (Precision precision in Enum.GetValues(typeof(Precision)))
             {
                 var samplerParams = SamplerParams.For(precision, bounds);
-                var plan = LayoutPlan.Create("Bench", precision, Layout.Atlas, vertices, LayoutPlan.DefaultMaxWidth,
+                var plan = LayoutPlan.Create("Bench", precision, Layout.Atlas, vertices, LayoutPlan.DefaultMaxWidth, LayoutPlan.MaxTextureSize,
                     new[] { "Clip" }, new[] { frames });
                 var encoder = new PositionEncoder(precision, samplerParams);
                 var maps = encoder.CreateMaps(plan.Width, plan.Maps[0].Height);

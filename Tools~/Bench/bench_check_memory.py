@@ -92,7 +92,7 @@ def build(work: Path, vertices: int, frames: int, max_width: int) -> tuple:
             write_obj(source / ("%04d.obj" % f), animation_frame(vertices, f, frames))
         job = work / "memory.job.json"
         job.write_text(json.dumps({"name": "Memory", "precision": "rgb24", "layout": "atlas",
-                                   "maxWidth": max_width,
+                                   "maxWidth": max_width, "maxHeight": 16384,
                                    "clips": [{"name": "Wave", "length": frames / 60.0,
                                               "loop": True, "frames": "frames/Wave"}]}))
         result = subprocess.run([str(BAKE), str(job), "--out", str(bundle)],

@@ -326,15 +326,30 @@ def _check_layout(top: Fields, manifest: Manifest) -> None:
                 raise top.error(f"clip \"{clip.name}\": in per-clip layout firstRow is 0 and "
                                 f"the map is frames * rowsPerFrame = {n} rows high")
         return
-    if len(manifest.maps) != 1:
-        raise top.error(f"atlas layout has one map set, not {len(manifest.maps)}")
-    start = 0
+    # Atlas: the clips fill map sets bottom-up in clip-table order; a clip that would make a
+    # map set taller than the bake's max height starts the next one (rules.py checks when).
+    expected_map, start = 0, 0
     for clip, n in zip(manifest.clips, rows):
+        if clip.map not in (expected_map, expected_map + 1) or (clip.map == expected_map + 1 and start == 0):
+            raise top.error(f"clip \"{clip.name}\": in atlas layout clips fill the map sets in "
+                            f"clip-table order, so its map must be {expected_map} (or "
+                            f"{expected_map + 1} to start the next map set), not {clip.map}")
+        if clip.map != expected_map:
+            _check_atlas_height(top, manifest, expected_map, start)
+            expected_map, start = clip.map, 0
         if clip.first_row != start:
             raise top.error(f"clip \"{clip.name}\": in atlas layout clips stack bottom-up "
                             f"in clip-table order, so its firstRow must be {start}, not "
                             f"{clip.first_row}")
         start += n
-    if manifest.maps[0].height != start:
-        raise top.error(f"atlas map \"{manifest.maps[0].name}\" is {manifest.maps[0].height} "
-                        f"rows high; its clips take {start}")
+    _check_atlas_height(top, manifest, expected_map, start)
+    if expected_map != len(manifest.maps) - 1:
+        raise top.error(f"atlas layout has {len(manifest.maps)} map sets, but its clips fill "
+                        f"{expected_map + 1}")
+
+
+def _check_atlas_height(top: Fields, manifest: Manifest, index: int, rows: int) -> None:
+    map_set = manifest.maps[index]
+    if map_set.height != rows:
+        raise top.error(f"atlas map \"{map_set.name}\" is {map_set.height} rows high; its "
+                        f"clips take {rows}")

@@ -21,7 +21,7 @@ from .reference import frame_file_name
 from .tolerances import BOUNDS_RELATIVE
 
 RULES: Dict[str, str] = {
-    "layout": "map width and rowsPerFrame follow the layout rule for settings.maxWidth",
+    "layout": "map width and rowsPerFrame follow the layout rule for settings.maxWidth; no map is taller than settings.maxHeight, and an atlas starts another map set only for a clip that does not fit",
     "sampler-params": "samplerParams follow the precision's formula from the bounds",
     "bounds": "bounds are those of the reference frames over every clip",
     "colour-chunks": "PNG maps carry no gAMA, sRGB, cHRM or iCCP chunk",
@@ -233,13 +233,37 @@ def _layout(m: Manifest) -> List[Finding]:
     rows = 1 if m.vertex_count <= max_width else math.ceil(m.vertex_count / max_width)
     width = math.ceil(m.vertex_count / rows)
     bad = [c for c in m.clips if c.rows_per_frame != rows or m.maps[c.map].width != width]
-    if not bad:
+    if bad:
+        c = bad[0]
+        return [Finding("layout", FAIL, m.path,
+                        f"clip \"{c.name}\" has rowsPerFrame {c.rows_per_frame} in a map "
+                        f"{m.maps[c.map].width} wide; {m.vertex_count} vertices with maxWidth "
+                        f"{max_width} take {rows} row(s) of {width} texels")]
+    return _max_height(m)
+
+
+def _max_height(m: Manifest) -> List[Finding]:
+    """No map taller than settings.maxHeight (when the bake wrote it), and an atlas that
+    continues in another map set only where the next clip would not fit."""
+    max_height = m.settings.get("maxHeight")
+    if max_height is None:
         return []
-    c = bad[0]
-    return [Finding("layout", FAIL, m.path,
-                    f"clip \"{c.name}\" has rowsPerFrame {c.rows_per_frame} in a map "
-                    f"{m.maps[c.map].width} wide; {m.vertex_count} vertices with maxWidth "
-                    f"{max_width} take {rows} row(s) of {width} texels")]
+    if not isinstance(max_height, int) or isinstance(max_height, bool) or max_height < 1:
+        return [Finding("layout", FAIL, m.path, f"settings.maxHeight is {json.dumps(max_height)}; "
+                        "the baker writes the positive integer it laid the maps out for")]
+    tall = [map_set for map_set in m.maps if map_set.height > max_height]
+    if tall:
+        return [Finding("layout", FAIL, m.path, f"map \"{tall[0].name}\" is {tall[0].height} rows "
+                        f"high, more than settings.maxHeight {max_height}")]
+    if m.layout != "atlas":
+        return []
+    for before, clip in zip(m.clips, m.clips[1:]):
+        fits = m.maps[before.map].height + clip.frames * clip.rows_per_frame <= max_height
+        if clip.map != before.map and fits:
+            return [Finding("layout", FAIL, m.path, f"clip \"{clip.name}\" starts map set "
+                            f"{clip.map}, but it fits under maxHeight {max_height} in map set "
+                            f"{before.map}, which the atlas fills first")]
+    return []
 
 
 def _sampler_params(m: Manifest) -> List[Finding]:
@@ -257,7 +281,8 @@ def _file_names(m: Manifest) -> List[Finding]:
     found = []
     for clip in m.clips:
         map_set = m.maps[clip.map]
-        part = "Atlas" if m.layout == "atlas" else sanitize(clip.name)
+        part = (f"Atlas{clip.map + 1 if clip.map else ''}" if m.layout == "atlas"
+                else sanitize(clip.name))
         name = f"{sanitize(m.name)}_{part}_AnimMap_{MODE_TOKENS[m.precision]}"
         files = ((name + "_Hi.png", name + "_Lo.png") if m.precision == "rgb24x2"
                  else (name + (".npy" if m.precision == "half" else ".png"),))

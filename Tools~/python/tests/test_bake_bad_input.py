@@ -136,7 +136,7 @@ JOB_CASES = [
     ("K02", {"name": "M", "precison": "half", "clips": [clip()]}, ["precison: unknown key; did you mean 'precision'?"]),
     ("K03", {"name": "M", "clips": [clip(loops=True)]}, ["clips[0].loops: unknown key; did you mean 'loop'?"]),
     ("K04", {"name": "M", "clips": [{"name": "Run", "lenght": 1, "frames": "frames/Run"}]}, ["clips[0].lenght: unknown key; did you mean 'length'?"]),
-    ("K05", {"name": "M", "foo": 1, "clips": [clip()]}, ["foo: unknown key; the keys here are name, precision, layout, maxWidth, clips"]),
+    ("K05", {"name": "M", "foo": 1, "clips": [clip()]}, ["foo: unknown key; the keys here are name, precision, layout, maxWidth, maxHeight, clips"]),
     ("E01", {"name": "M", "precision": "rgb48", "clips": [clip()]}, ["precision: unknown precision \"rgb48\"; use one of rgb24 | rgb24-axis | rgb24x2 | half"]),
     ("E05", {"name": "M", "layout": "perclip", "clips": [clip()]}, ["layout: unknown layout \"perclip\"; use one of per-clip | atlas"]),
     ("C01", {"name": "M", "clips": []}, ["clips: the array is empty"]),
@@ -223,7 +223,7 @@ def test_help_states_every_key_and_its_default():
     result = run_bake("--help")
     assert result.returncode == 0
     for line in ("name       string, required", "precision  string, default rgb24", "layout     string, default per-clip",
-                 "maxWidth   integer, default 2048", "clips      array, required", "length     number, required",
+                 "maxWidth   integer, default 2048", "maxHeight  integer, default 4096", "clips      array, required", "length     number, required",
                  "loop       boolean, default false", "frames     string, required", "--allow-far-vertices",
                  "natural name order"):
         assert line in result.stdout, line
@@ -373,8 +373,8 @@ def test_B04_too_tall_a_map_is_refused_before_the_frames_are_read(tmp_path):
     for i in range(1, 470):
         (folder / ("%04d.obj" % i)).write_text("")
     job = tmp_path / "job.json"
-    job.write_text(json.dumps({"name": "M", "clips": [clip()]}))
-    line = refused(tmp_path, job, "would be 16450 texels high, more than Unity's 16384")
+    job.write_text(json.dumps({"name": "M", "maxHeight": 16384, "clips": [clip()]}))
+    line = refused(tmp_path, job, "would be 16450 texels high (470 frames of 35 row(s)), more than the max height 16384")
     assert "per-clip layout" not in line, "B05: the layout is already per-clip"
 
 
