@@ -5,12 +5,30 @@
 // Graph custom functions and compute shaders. The bundle format it decodes is
 // Documentation~/bundle-format.md; the names here follow it.
 //
-// Maps are sampled as linear data with tex2Dlod; the vertex id comes from the mesh (UV3.x),
-// not from a system-value semantic, and no texture array is used:
-// it runs on shader model 3.0 and OpenGL ES.
+// Maps are read as linear data with explicit-LOD fetches in the vertex stage; the vertex id
+// comes from the mesh (UV3.x), not from a system-value semantic, and no texture array is used:
+// it runs at shader target 3.0, OpenGL ES 3.0 included.
+//
+// How the maps reach the decode: as DX11-style textures and sampler states, which every API
+// the package runs on takes at target 3.0 (all but OpenGL ES 2.0, which the shaders exclude).
+// A host declares its maps at full precision (Texture2D_float, TEXTURE2D_FLOAT: on mobile a
+// plain texture samples at half precision, which would lose rgb24x2 most of its bits) and
+// defines GPUANIM_MAP_PARAM(name) as the same declaration before including this file.
+// Two samplers come with them: the map's own (bilinear where the baker made the map bilinear,
+// read only for the one-fetch frame blend) and a point sampler for every other fetch, which
+// returns exactly the texel at the sample point, so no neighbour can bleed in.
 
 #ifndef GPUANIMBAKER_DECODE_HLSL
 #define GPUANIMBAKER_DECODE_HLSL
+
+#ifndef GPUANIM_MAP_PARAM
+#define GPUANIM_MAP_PARAM(name) Texture2D name
+#endif
+
+// The maps of a map set as parameters and as arguments: the map (high bytes in rgb24x2), its
+// low-byte map (read only in rgb24x2), the map's sampler and the point sampler.
+#define GPUANIM_MAPS_PARAMS GPUANIM_MAP_PARAM(map), GPUANIM_MAP_PARAM(mapLow), SamplerState mapSampler, SamplerState pointSampler
+#define GPUANIM_MAPS_ARGS map, mapLow, mapSampler, pointSampler
 
 // Play modes: how play time maps to clip time.
 #define GPUANIM_PLAY_LOOP 0
@@ -131,22 +149,22 @@ bool GPUAnimCanBlendInHardware(GPUAnimFrames frames, float4 clip, int precision)
 }
 
 // Position of a vertex between two frames, in model space. mapLow is read only in rgb24x2.
-// hardwareBlend: use one bilinear fetch where GPUAnimCanBlendInHardware allows it (the map
-// must then be bilinear-filtered); otherwise two point samples at texel centres and a lerp.
-float3 GPUAnimSamplePosition(sampler2D map, sampler2D mapLow, float4 texelSize, float vertexId,
+// hardwareBlend: use one filtered fetch where GPUAnimCanBlendInHardware allows it (the map
+// must then be bilinear-filtered); otherwise two exact fetches at texel centres and a lerp.
+float3 GPUAnimSamplePosition(GPUANIM_MAPS_PARAMS, float4 texelSize, float vertexId,
     GPUAnimFrames frames, float4 clip, float4 samplerParams, float4 samplerScale, int precision, bool hardwareBlend)
 {
     if (hardwareBlend && GPUAnimCanBlendInHardware(frames, clip, precision))
     {
         float2 uv = GPUAnimTexelUV(vertexId, frames.frame0, frames.weight, clip, texelSize);
-        return GPUAnimDecodePosition(tex2Dlod(map, float4(uv, 0.0, 0.0)).rgb, 0.0, samplerParams, samplerScale, precision);
+        return GPUAnimDecodePosition(map.SampleLevel(mapSampler, uv, 0.0).rgb, 0.0, samplerParams, samplerScale, precision);
     }
-    float4 uv0 = float4(GPUAnimTexelUV(vertexId, frames.frame0, 0.0, clip, texelSize), 0.0, 0.0);
-    float4 uv1 = float4(GPUAnimTexelUV(vertexId, frames.frame1, 0.0, clip, texelSize), 0.0, 0.0);
-    float3 stored = GPUAnimLerp(tex2Dlod(map, uv0).rgb, tex2Dlod(map, uv1).rgb, frames.weight);
+    float2 uv0 = GPUAnimTexelUV(vertexId, frames.frame0, 0.0, clip, texelSize);
+    float2 uv1 = GPUAnimTexelUV(vertexId, frames.frame1, 0.0, clip, texelSize);
+    float3 stored = GPUAnimLerp(map.SampleLevel(pointSampler, uv0, 0.0).rgb, map.SampleLevel(pointSampler, uv1, 0.0).rgb, frames.weight);
     float3 storedLow = 0.0;
     if (precision == GPUANIM_PRECISION_RGB24X2)
-        storedLow = GPUAnimLerp(tex2Dlod(mapLow, uv0).rgb, tex2Dlod(mapLow, uv1).rgb, frames.weight);
+        storedLow = GPUAnimLerp(mapLow.SampleLevel(pointSampler, uv0, 0.0).rgb, mapLow.SampleLevel(pointSampler, uv1, 0.0).rgb, frames.weight);
     return GPUAnimDecodePosition(stored, storedLow, samplerParams, samplerScale, precision);
 }
 
@@ -222,12 +240,12 @@ struct GPUAnimVertex
 };
 
 // Position of a vertex for a playback at play time delayed by `delay` (afterimage copies).
-float3 GPUAnimPoseAt(sampler2D map, sampler2D mapLow, float4 texelSize, float vertexId, float playTime,
+float3 GPUAnimPoseAt(GPUANIM_MAPS_PARAMS, float4 texelSize, float vertexId, float playTime,
     GPUAnimPlayback playback, float4 samplerParams, float4 samplerScale, bool hardwareBlend, int playMode, int precision)
 {
     float clipTime = GPUAnimClipTime(playTime, playback.length, playMode);
     GPUAnimFrames frames = GPUAnimFramesAt(clipTime, playback.length, playback.clip);
-    return GPUAnimSamplePosition(map, mapLow, texelSize, vertexId, frames, playback.clip,
+    return GPUAnimSamplePosition(GPUANIM_MAPS_ARGS, texelSize, vertexId, frames, playback.clip,
         samplerParams, samplerScale, precision, hardwareBlend);
 }
 
@@ -235,20 +253,20 @@ float3 GPUAnimPoseAt(sampler2D map, sampler2D mapLow, float4 texelSize, float ve
 // `to` is the clip playing; `from` the clip it cross-fades from, weighted out over
 // fade.zw = (cross-fade start time, duration); fade.xy = (fade-in, fade-out) seconds.
 // afterimage = (copyCount, fadeStep, animStep, unused).
-GPUAnimVertex GPUAnimAnimate(sampler2D map, sampler2D mapLow, float4 texelSize, float2 uv3, float now,
+GPUAnimVertex GPUAnimAnimate(GPUANIM_MAPS_PARAMS, float4 texelSize, float2 uv3, float now,
     GPUAnimPlayback to, GPUAnimPlayback from, float4 fade, float4 samplerParams, float4 samplerScale,
     float4 afterimage, float3 offsetStep, bool hardwareBlend, int playMode, int displayMode, int precision)
 {
     float playTime = GPUAnimPlayTime(now, to.time);
     GPUAnimCopy copy = GPUAnimAfterimage(uv3.y, afterimage.x, playTime, afterimage.y, afterimage.z, offsetStep, displayMode);
-    float3 position = GPUAnimPoseAt(map, mapLow, texelSize, uv3.x, copy.time, to,
+    float3 position = GPUAnimPoseAt(GPUANIM_MAPS_ARGS, texelSize, uv3.x, copy.time, to,
         samplerParams, samplerScale, hardwareBlend, playMode, precision);
     float weight = fade.w > 0.0 ? saturate((now - fade.z) / fade.w) : 1.0;
     if (weight < 1.0)
     {
         // The copy keeps its delay in the clip it fades from.
         float fromTime = GPUAnimPlayTime(now, from.time) + (copy.time - playTime);
-        float3 fromPosition = GPUAnimPoseAt(map, mapLow, texelSize, uv3.x, fromTime, from,
+        float3 fromPosition = GPUAnimPoseAt(GPUANIM_MAPS_ARGS, texelSize, uv3.x, fromTime, from,
             samplerParams, samplerScale, hardwareBlend, playMode, precision);
         position = GPUAnimLerp(fromPosition, position, weight);
     }

@@ -42,8 +42,18 @@
 // pass, so depth matches colour.
 #define GPUANIM_ALPHA_CUTOFF 0.5
 
-// Fragment colour for a blend mode: opaque drops faded pixels, additive fades by darkening,
-// alpha blend fades by alpha.
+// Drops a pixel fainter than the cut-off (a fading pose, a faint afterimage copy), in every
+// pass. A solid material (_BLEND_SOLID) never fades and compiles no discard at all, so
+// tile-based GPUs keep early depth testing.
+void GPUAnimClipAlpha(float alpha)
+{
+#if !defined(_BLEND_SOLID)
+    clip(alpha - GPUANIM_ALPHA_CUTOFF);
+#endif
+}
+
+// Fragment colour for a blend mode: opaque drops faded pixels, solid draws every pixel,
+// additive fades by darkening, alpha blend fades by alpha.
 float4 GPUAnimBlendColor(float4 color, float alpha)
 {
 #if defined(_BLEND_ADDITIVE)
@@ -51,7 +61,7 @@ float4 GPUAnimBlendColor(float4 color, float alpha)
 #elif defined(_BLEND_ALPHA)
     return float4(color.rgb, color.a * alpha);
 #else
-    clip(alpha - GPUANIM_ALPHA_CUTOFF);
+    GPUAnimClipAlpha(alpha);
     return float4(color.rgb, 1.0);
 #endif
 }

@@ -16,7 +16,7 @@ Shader "GPUAnimBaker/Unlit"
         _AnimFade ("Anim Fade (fade in, fade out, cross-fade start, cross-fade duration)", Vector) = (0, 0, 0, 0)
         _AnimClipFrom ("Anim Clip From (first row, frames, rows per frame, loop)", Vector) = (0, 1, 1, 1)
         _AnimTimeFrom ("Anim Time From (start, offset, speed, length)", Vector) = (0, 0, 1, 1)
-        [Toggle] _HardwareBlend ("Hardware Frame Blend", Float) = 1
+        [ToggleUI] _HardwareBlend ("Hardware Frame Blend", Float) = 1
 
         _CopyCount ("Copy Count", Float) = 1
         _FadeStep ("Fade Step", Float) = 0.2
@@ -30,10 +30,46 @@ Shader "GPUAnimBaker/Unlit"
         _ColorMask ("Channel Mask", Float) = 15
     }
 
+    // In a URP project this SubShader is taken instead of the Built-in one below: the colour pass
+    // alone, drawn as URP's SRPDefaultUnlit, with no shadow, depth or motion vectors (the Built-in
+    // one would draw its ForwardBase pass as URP's error shader and still cast a shadow: an
+    // invisible body with a shadow). Switch such materials to GPUAnimBaker/URP/Unlit.
+    SubShader
+    {
+        Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "GPUAnimBaker" "Queue" = "Geometry" "IgnoreProjector" = "True" "DisableBatching" = "True" }
+        LOD 100
+
+        Pass
+        {
+            Name "URPFallback"
+            Blend [_SrcBlend] [_DstBlend]
+            ZWrite [_ZWrite]
+            Cull [_Cull]
+            ColorMask [_ColorMask]
+
+            CGPROGRAM
+            #pragma target 3.0
+            #pragma exclude_renderers gles
+            #pragma vertex GPUAnimVert
+            #pragma fragment GPUAnimFrag
+            #pragma multi_compile_instancing
+            #pragma multi_compile_local _BLEND_OPAQUE _BLEND_ALPHA _BLEND_ADDITIVE _BLEND_SOLID
+            #define GPUANIM_URP_FALLBACK 1
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitBuiltin.cginc"
+            ENDCG
+        }
+    }
+
     SubShader
     {
         // Batching would pre-transform the mesh; the positions come from the map in object space.
-        Tags { "RenderType" = "Opaque" "Queue" = "Geometry" "IgnoreProjector" = "True" "DisableBatching" = "True" }
+        // RenderType is the package's own, so replacement passes (the camera's DepthNormals
+        // texture) skip these objects rather than draw them in the static mesh pose; the camera's
+        // depth texture comes from the ShadowCaster pass, which animates.
+        Tags { "RenderType" = "GPUAnimBaker" "Queue" = "Geometry" "IgnoreProjector" = "True" "DisableBatching" = "True" }
         LOD 100
 
         Pass
@@ -52,9 +88,9 @@ Shader "GPUAnimBaker/Unlit"
             #pragma fragment GPUAnimFrag
             #pragma multi_compile_instancing
             #pragma multi_compile_fog
-            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
-            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
-            #pragma shader_feature_local _BLEND_OPAQUE _BLEND_ALPHA _BLEND_ADDITIVE
+            #pragma multi_compile_local _BLEND_OPAQUE _BLEND_ALPHA _BLEND_ADDITIVE _BLEND_SOLID
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitBuiltin.cginc"
             ENDCG
@@ -74,8 +110,9 @@ Shader "GPUAnimBaker/Unlit"
             #pragma fragment GPUAnimShadowFrag
             #pragma multi_compile_instancing
             #pragma multi_compile_shadowcaster
-            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
-            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma multi_compile_local _ _BLEND_SOLID
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitBuiltin.cginc"
             ENDCG

@@ -1,17 +1,26 @@
-// GPU Anim Baker: Built-in RP passes of GPUAnimBaker/Unlit (forward and shadow caster).
+// GPU Anim Baker: Built-in RP passes of GPUAnimBaker/Unlit (forward and shadow caster), and
+// its colour pass under URP.
 
 #ifndef GPUANIMBAKER_UNLIT_BUILTIN_CGINC
 #define GPUANIMBAKER_UNLIT_BUILTIN_CGINC
 
 #include "UnityCG.cginc"
+
+// The maps at full precision (Texture2D_float; a plain texture samples at half precision on
+// mobile), as DX11-style textures and sampler states, passed to the decode with the same
+// declaration.
+#define GPUANIM_MAP_PARAM(name) Texture2D_float name
 #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimKeywords.hlsl"
 
 sampler2D _MainTex;
 float4 _MainTex_ST;
 float4 _Color;
-sampler2D _AnimMap;
+Texture2D_float _AnimMap;
+SamplerState sampler_AnimMap;
 float4 _AnimMap_TexelSize;
-sampler2D _AnimMapLow;
+Texture2D_float _AnimMapLow;
+// An inline sampler state (Unity reads "point" and "clamp" from its name) for exact fetches.
+SamplerState sampler_GPUAnim_PointClamp;
 float4 _SamplerParams;
 float4 _SamplerScale;
 float _HardwareBlend;
@@ -69,7 +78,9 @@ GPUAnimVaryings GPUAnimVert(GPUAnimAttributes input)
 float4 GPUAnimFrag(GPUAnimVaryings input) : SV_Target
 {
     float4 color = GPUAnimBlendColor(tex2D(_MainTex, input.uv) * _Color, input.alpha);
-#if defined(_BLEND_ADDITIVE)
+#if defined(GPUANIM_URP_FALLBACK)
+    // Under URP Built-in fog does not apply.
+#elif defined(_BLEND_ADDITIVE)
     UNITY_APPLY_FOG_COLOR(input.fogCoord, color, float4(0, 0, 0, 0));
 #else
     UNITY_APPLY_FOG(input.fogCoord, color);
@@ -110,7 +121,7 @@ GPUAnimShadowVaryings GPUAnimShadowVert(GPUAnimAttributes input)
 
 float4 GPUAnimShadowFrag(GPUAnimShadowVaryings i) : SV_Target
 {
-    clip(i.alpha - GPUANIM_ALPHA_CUTOFF);
+    GPUAnimClipAlpha(i.alpha);
     SHADOW_CASTER_FRAGMENT(i)
 }
 

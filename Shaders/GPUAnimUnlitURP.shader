@@ -1,6 +1,6 @@
 // GPU Anim Baker: unlit vertex-animation shader for the Universal Render Pipeline (URP 7+).
 // Every material property the shader code reads sits in UnityPerMaterial (GPUAnimUnlitURPInput.hlsl),
-// the same in every pass, so the SRP Batcher can batch it.
+// with one layout in every pass and variant, so the SRP Batcher can batch it.
 Shader "GPUAnimBaker/URP/Unlit"
 {
     Properties
@@ -18,7 +18,7 @@ Shader "GPUAnimBaker/URP/Unlit"
         _AnimFade ("Anim Fade (fade in, fade out, cross-fade start, cross-fade duration)", Vector) = (0, 0, 0, 0)
         _AnimClipFrom ("Anim Clip From (first row, frames, rows per frame, loop)", Vector) = (0, 1, 1, 1)
         _AnimTimeFrom ("Anim Time From (start, offset, speed, length)", Vector) = (0, 0, 1, 1)
-        [Toggle] _HardwareBlend ("Hardware Frame Blend", Float) = 1
+        [ToggleUI] _HardwareBlend ("Hardware Frame Blend", Float) = 1
 
         _CopyCount ("Copy Count", Float) = 1
         _FadeStep ("Fade Step", Float) = 0.2
@@ -35,7 +35,9 @@ Shader "GPUAnimBaker/URP/Unlit"
     SubShader
     {
         // Batching would pre-transform the mesh; the positions come from the map in object space.
-        Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "Opaque" "Queue" = "Geometry" "IgnoreProjector" = "True" "DisableBatching" = "True" }
+        // RenderType is the package's own, so Built-in replacement passes skip these objects
+        // rather than draw them in the static mesh pose.
+        Tags { "RenderPipeline" = "UniversalPipeline" "RenderType" = "GPUAnimBaker" "Queue" = "Geometry" "IgnoreProjector" = "True" "DisableBatching" = "True" }
         LOD 100
 
         Pass
@@ -56,9 +58,9 @@ Shader "GPUAnimBaker/URP/Unlit"
             #pragma fragment GPUAnimFrag
             #pragma multi_compile_instancing
             #pragma multi_compile_fog
-            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
-            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
-            #pragma shader_feature_local _BLEND_OPAQUE _BLEND_ALPHA _BLEND_ADDITIVE
+            #pragma multi_compile_local _BLEND_OPAQUE _BLEND_ALPHA _BLEND_ADDITIVE _BLEND_SOLID
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPForwardPass.hlsl"
@@ -79,11 +81,12 @@ Shader "GPUAnimBaker/URP/Unlit"
             #pragma prefer_hlslcc gles
             #pragma exclude_renderers gles
             #pragma vertex GPUAnimShadowVert
-            #pragma fragment GPUAnimDepthFrag
+            #pragma fragment GPUAnimShadowFrag
             #pragma multi_compile_instancing
             #pragma multi_compile _ _CASTING_PUNCTUAL_LIGHT_SHADOW
-            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
-            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma multi_compile_local _ _BLEND_SOLID
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthPass.hlsl"
@@ -95,7 +98,7 @@ Shader "GPUAnimBaker/URP/Unlit"
             Name "DepthOnly"
             Tags { "LightMode" = "DepthOnly" }
             ZWrite On
-            ColorMask 0
+            ColorMask R
             Cull [_Cull]
 
             HLSLPROGRAM
@@ -105,11 +108,86 @@ Shader "GPUAnimBaker/URP/Unlit"
             #pragma vertex GPUAnimDepthVert
             #pragma fragment GPUAnimDepthFrag
             #pragma multi_compile_instancing
-            #pragma shader_feature_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
-            #pragma shader_feature_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma multi_compile_local _ _BLEND_SOLID
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthPass.hlsl"
+            ENDHLSL
+        }
+
+        Pass
+        {
+            // URP 10 and 11 draw this for their depth-normals prepass; URP 12+ draws
+            // DepthNormalsOnly below, and this pass draws nothing there.
+            Name "DepthNormals"
+            Tags { "LightMode" = "DepthNormals" }
+            ZWrite On
+            Cull [_Cull]
+
+            HLSLPROGRAM
+            #pragma target 3.0
+            #pragma prefer_hlslcc gles
+            #pragma exclude_renderers gles
+            #pragma vertex GPUAnimDepthNormalsVert
+            #pragma fragment GPUAnimDepthNormalsFrag
+            #pragma multi_compile_instancing
+            #pragma multi_compile_local _ _BLEND_SOLID
+            #define GPUANIM_DEPTH_NORMALS_BEFORE_URP12 1
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthNormalsPass.hlsl"
+            ENDHLSL
+        }
+
+        Pass
+        {
+            Name "DepthNormalsOnly"
+            Tags { "LightMode" = "DepthNormalsOnly" }
+            ZWrite On
+            Cull [_Cull]
+
+            HLSLPROGRAM
+            #pragma target 3.0
+            #pragma prefer_hlslcc gles
+            #pragma exclude_renderers gles
+            #pragma vertex GPUAnimDepthNormalsVert
+            #pragma fragment GPUAnimDepthNormalsFrag
+            #pragma multi_compile_instancing
+            #pragma multi_compile_local _ _BLEND_SOLID
+            #pragma multi_compile _ _GBUFFER_NORMALS_OCT
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthNormalsPass.hlsl"
+            ENDHLSL
+        }
+
+        Pass
+        {
+            // Drawn by URP's per-object motion vectors (in Unity 6 only passes with this tag are).
+            Name "MotionVectors"
+            Tags { "LightMode" = "MotionVectors" }
+            ColorMask RG
+            Cull [_Cull]
+
+            HLSLPROGRAM
+            #pragma target 3.0
+            #pragma prefer_hlslcc gles
+            #pragma exclude_renderers gles
+            #pragma vertex GPUAnimMotionVectorsVert
+            #pragma fragment GPUAnimMotionVectorsFrag
+            #pragma multi_compile_instancing
+            #pragma multi_compile_local _ _BLEND_SOLID
+            #pragma multi_compile_local _PLAY_LOOP _PLAY_ONCE _PLAY_PINGPONG
+            #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
+            #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPMotionVectorsPass.hlsl"
             ENDHLSL
         }
     }

@@ -4,6 +4,9 @@
 #ifndef GPUANIMBAKER_UNLIT_URP_DEPTH_PASS_HLSL
 #define GPUANIMBAKER_UNLIT_URP_DEPTH_PASS_HLSL
 
+// Shadows.hlsl calls LerpWhiteTo, which is in CommonMaterial.hlsl: Unity's own shaders include
+// it first (through their Input files); URP 7 and 10 do not include it for you.
+#include "Packages/com.unity.render-pipelines.core/ShaderLibrary/CommonMaterial.hlsl"
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Shadows.hlsl"
 
 // Set by URP for the light whose shadow map is drawn.
@@ -16,6 +19,30 @@ struct GPUAnimDepthVaryings
     float alpha : TEXCOORD1;
     UNITY_VERTEX_OUTPUT_STEREO
 };
+
+// The shadow caster's clip-space depth clamp (pancaking), as URP's own ShadowCasterPass.hlsl of
+// each version does it: URP 7 and 10 clamp to the near plane at w; 11 to 16 to the constant
+// near value; Unity 6 (URP 17) at w, for directional lights only (_ShadowBias.z is the light
+// type, 1 directional: Shadows.hlsl's IsDirectionalLight).
+float4 GPUAnimClampShadowDepth(float4 positionCS)
+{
+#if UNITY_VERSION >= 202110 && UNITY_VERSION < 600000
+    float nearValue = UNITY_NEAR_CLIP_VALUE;
+#else
+    float nearValue = positionCS.w * UNITY_NEAR_CLIP_VALUE;
+#endif
+#if UNITY_REVERSED_Z
+    float clamped = min(positionCS.z, nearValue);
+#else
+    float clamped = max(positionCS.z, nearValue);
+#endif
+#if UNITY_VERSION >= 600000
+    positionCS.z = round(_ShadowBias.z) == 1.0 ? clamped : positionCS.z;
+#else
+    positionCS.z = clamped;
+#endif
+    return positionCS;
+}
 
 GPUAnimDepthVaryings GPUAnimShadowVert(GPUAnimAttributes input)
 {
@@ -31,12 +58,7 @@ GPUAnimDepthVaryings GPUAnimShadowVert(GPUAnimAttributes input)
 #endif
     // The baked mesh keeps no normals: depth bias only, no normal offset.
     float4 positionCS = TransformWorldToHClip(ApplyShadowBias(positionWS, float3(0.0, 0.0, 0.0), lightDirectionWS));
-#if UNITY_REVERSED_Z
-    positionCS.z = min(positionCS.z, UNITY_NEAR_CLIP_VALUE);
-#else
-    positionCS.z = max(positionCS.z, UNITY_NEAR_CLIP_VALUE);
-#endif
-    output.positionCS = positionCS;
+    output.positionCS = GPUAnimClampShadowDepth(positionCS);
     output.alpha = anim.alpha;
     return output;
 }
@@ -52,10 +74,18 @@ GPUAnimDepthVaryings GPUAnimDepthVert(GPUAnimAttributes input)
     return output;
 }
 
+float4 GPUAnimShadowFrag(GPUAnimDepthVaryings input) : SV_Target
+{
+    GPUAnimClipAlpha(input.alpha);
+    return 0;
+}
+
+// DepthOnly writes the depth to red as well, as URP 14+ does (ColorMask R): its depth copies
+// may draw the pass into an R32 colour target.
 float4 GPUAnimDepthFrag(GPUAnimDepthVaryings input) : SV_Target
 {
-    clip(input.alpha - GPUANIM_ALPHA_CUTOFF);
-    return 0;
+    GPUAnimClipAlpha(input.alpha);
+    return input.positionCS.z;
 }
 
 #endif // GPUANIMBAKER_UNLIT_URP_DEPTH_PASS_HLSL

@@ -4,8 +4,15 @@
 #define GPUANIMBAKER_UNLIT_URP_INPUT_HLSL
 
 #include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+
+// The maps at full precision (TEXTURE2D_FLOAT; a plain texture samples at half precision on
+// mobile), passed to the decode with the same declaration.
+#define GPUANIM_MAP_PARAM(name) TEXTURE2D_FLOAT(name)
 #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimKeywords.hlsl"
 
+// One layout in every pass and every variant, instanced or not: the SRP Batcher requires it
+// (URP's own LitInput.hlsl: "Do not ifdef the properties here"). Instanced variants read the
+// per-instance six from the instancing buffer below and leave these copies unread.
 CBUFFER_START(UnityPerMaterial)
     float4 _MainTex_ST;
     float4 _Color;
@@ -13,22 +20,20 @@ CBUFFER_START(UnityPerMaterial)
     float4 _SamplerParams;
     float4 _SamplerScale;
     float4 _OffsetStep;
-    float _HardwareBlend;
-    float _CopyCount;
-    float _FadeStep;
-    float _AnimStep;
-#ifndef UNITY_INSTANCING_ENABLED
     float4 _AnimClip;
     float4 _AnimTime;
     float4 _AnimFade;
     float4 _AnimClipFrom;
     float4 _AnimTimeFrom;
     float _AnimLength;
-#endif
+    float _HardwareBlend;
+    float _CopyCount;
+    float _FadeStep;
+    float _AnimStep;
 CBUFFER_END
 
-// Per instance (GPUAnimPlayer writes them per renderer). Instanced variants read them from
-// the instancing buffer (the SRP Batcher does not draw those); the others from the material.
+// Per instance (GPUAnimPlayer writes them per renderer): Unity's array-of-structs instancing
+// buffer, whose members do not clash with the UnityPerMaterial names above.
 #ifdef UNITY_INSTANCING_ENABLED
 UNITY_INSTANCING_BUFFER_START(GPUAnimInstance)
     UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClip)
@@ -44,8 +49,11 @@ UNITY_INSTANCING_BUFFER_END(GPUAnimInstance)
 #endif
 
 sampler2D _MainTex;
-sampler2D _AnimMap;
-sampler2D _AnimMapLow;
+TEXTURE2D_FLOAT(_AnimMap);
+SAMPLER(sampler_AnimMap);
+TEXTURE2D_FLOAT(_AnimMapLow);
+// An inline sampler state (Unity reads "point" and "clamp" from its name) for exact fetches.
+SAMPLER(sampler_GPUAnim_PointClamp);
 
 struct GPUAnimAttributes
 {

@@ -35,6 +35,7 @@ namespace GPUAnimBaker
             { "blendMode.Opaque", new[] { "Opaque", "不透明" } },
             { "blendMode.AlphaBlend", new[] { "Alpha Blend", "透明混合" } },
             { "blendMode.Additive", new[] { "Additive", "叠加" } },
+            { "blendMode.Solid", new[] { "Solid (never fades)", "实体（不淡出）" } },
             { "channelMask", new[] { "Channel Mask", "通道遮罩" } },
             { "channelMask.RGBA", new[] { "RGBA", "RGBA" } },
             { "channelMask.RGB", new[] { "RGB", "RGB" } },

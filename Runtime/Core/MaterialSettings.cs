@@ -22,9 +22,13 @@ namespace GPUAnimBaker
     /// <summary>How the effect composites.</summary>
     public enum AnimBlendMode
     {
+        /// <summary>Opaque; a fading pose or a faint copy is cut out at alpha 0.5 (alpha-test queue).</summary>
         Opaque,
         AlphaBlend,
-        Additive
+        Additive,
+
+        /// <summary>Opaque that never fades: no discard in any pass, so tile-based GPUs keep early depth testing.</summary>
+        Solid
     }
 
     /// <summary>Colour channels written, as Unity's ColorWriteMask values.</summary>

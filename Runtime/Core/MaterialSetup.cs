@@ -20,7 +20,7 @@ namespace GPUAnimBaker
 
         public int RenderQueue;
 
-        /// <summary>The RenderType tag: Opaque or Transparent.</summary>
+        /// <summary>The RenderType tag: the package's own for opaque materials (so Built-in replacement passes skip them), or Transparent.</summary>
         public string RenderType;
     }
 
@@ -34,7 +34,15 @@ namespace GPUAnimBaker
         const int Zero = 0, One = 1, SrcAlpha = 5, OneMinusSrcAlpha = 10;
 
         public const int GeometryQueue = 2000;
+        public const int AlphaTestQueue = 2450;
         public const int TransparentQueue = 3000;
+
+        /// <summary>
+        /// RenderType of opaque materials: not "Opaque", so the Built-in camera's DepthNormals
+        /// texture (drawn by shader replacement on RenderType) skips them instead of drawing the
+        /// baked mesh's static pose.
+        /// </summary>
+        public const string OpaqueRenderType = "GPUAnimBaker";
 
         static readonly string[] Play = { "_PLAY_LOOP", "_PLAY_ONCE", "_PLAY_PINGPONG" };
         static readonly string[] Display =
@@ -42,7 +50,7 @@ namespace GPUAnimBaker
             "_DISPLAY_NORMAL", "_DISPLAY_TRAIL", "_DISPLAY_TRAIL_SKIP", "_DISPLAY_MOTION_BLUR",
             "_DISPLAY_TRAIL_DRIFT", "_DISPLAY_TRAIL_SKIP_DRIFT"
         };
-        static readonly string[] Blend = { "_BLEND_OPAQUE", "_BLEND_ALPHA", "_BLEND_ADDITIVE" };
+        static readonly string[] Blend = { "_BLEND_OPAQUE", "_BLEND_ALPHA", "_BLEND_ADDITIVE", "_BLEND_SOLID" };
 
         /// <summary>Every keyword the package's shaders declare, by group.</summary>
         public static string[][] KeywordGroups => new[] { (string[])Play.Clone(), (string[])Display.Clone(), (string[])Blend.Clone(), ShaderKeywords.AllPrecisions };
@@ -97,12 +105,11 @@ namespace GPUAnimBaker
                     state.SrcBlend = One;
                     state.DstBlend = Zero;
                     state.ZWrite = 1;
-                    state.RenderType = "Opaque";
+                    state.RenderType = OpaqueRenderType;
                     break;
             }
             state.ColorMask = (int)settings.ChannelMask;
-            var defaultQueue = settings.BlendMode == AnimBlendMode.Opaque ? GeometryQueue : TransparentQueue;
-            state.RenderQueue = settings.RenderQueue >= 0 ? settings.RenderQueue : defaultQueue;
+            state.RenderQueue = settings.RenderQueue >= 0 ? settings.RenderQueue : DefaultQueue(settings.BlendMode);
             return state;
         }
 
@@ -120,9 +127,23 @@ namespace GPUAnimBaker
                 Precision = (Precision)Find(ShaderKeywords.AllPrecisions, enabledKeywords),
                 ChannelMask = Enum.IsDefined(typeof(ChannelMask), colorMask) ? (ChannelMask)colorMask : ChannelMask.RGBA
             };
-            var defaultQueue = settings.BlendMode == AnimBlendMode.Opaque ? GeometryQueue : TransparentQueue;
-            settings.RenderQueue = renderQueue >= 0 && renderQueue != defaultQueue ? renderQueue : -1;
+            settings.RenderQueue = renderQueue >= 0 && renderQueue != DefaultQueue(settings.BlendMode) ? renderQueue : -1;
             return settings;
+        }
+
+        /// <summary>
+        /// The queue of a blend mode: solid draws in Geometry; opaque, which discards faded pixels,
+        /// in AlphaTest after it (as Unity's alpha-clipped materials), so the solid ones fill depth
+        /// first; blended modes in Transparent.
+        /// </summary>
+        public static int DefaultQueue(AnimBlendMode mode)
+        {
+            switch (mode)
+            {
+                case AnimBlendMode.Solid: return GeometryQueue;
+                case AnimBlendMode.Opaque: return AlphaTestQueue;
+                default: return TransparentQueue;
+            }
         }
 
         /// <summary>Whether a material's keywords are exactly one per group, as <see cref="Apply"/> leaves them.</summary>

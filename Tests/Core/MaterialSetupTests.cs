@@ -31,11 +31,12 @@ namespace GPUAnimBaker.Tests
             });
             Assert.AreEqual(new[] { "_PLAY_PINGPONG", "_DISPLAY_TRAIL_SKIP_DRIFT", "_BLEND_ADDITIVE", "_PRECISION_RGB24X2" },
                 state.EnabledKeywords.ToArray());
-            Assert.AreEqual(3 + 6 + 3 + 4 - 4, state.DisabledKeywords.Count);
+            Assert.AreEqual(3 + 6 + 4 + 4 - 4, state.DisabledKeywords.Count);
             Assert.IsTrue(MaterialSetup.IsConsistent(state.EnabledKeywords));
         }
 
-        [TestCase(AnimBlendMode.Opaque, 1, 0, 1, 2000, "Opaque")]
+        [TestCase(AnimBlendMode.Opaque, 1, 0, 1, 2450, "GPUAnimBaker")]
+        [TestCase(AnimBlendMode.Solid, 1, 0, 1, 2000, "GPUAnimBaker")]
         [TestCase(AnimBlendMode.AlphaBlend, 5, 10, 0, 3000, "Transparent")]
         [TestCase(AnimBlendMode.Additive, 1, 1, 0, 3000, "Transparent")]
         public void Apply_SetsRenderStateForTheBlendMode(AnimBlendMode blend, int src, int dst, int zWrite, int queue, string type)
@@ -90,7 +91,9 @@ namespace GPUAnimBaker.Tests
         [Test]
         public void Read_KeepsAQueueThatIsNotTheDefault()
         {
-            Assert.AreEqual(2450, MaterialSetup.Read(new List<string> { "_BLEND_OPAQUE" }, 15, 2450).RenderQueue);
+            Assert.AreEqual(2000, MaterialSetup.Read(new List<string> { "_BLEND_OPAQUE" }, 15, 2000).RenderQueue);
+            Assert.AreEqual(-1, MaterialSetup.Read(new List<string> { "_BLEND_OPAQUE" }, 15, 2450).RenderQueue, "2450 is Opaque's own queue");
+            Assert.AreEqual(-1, MaterialSetup.Read(new List<string> { "_BLEND_SOLID" }, 15, 2000).RenderQueue, "2000 is Solid's own queue");
         }
 
         [Test]

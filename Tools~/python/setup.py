@@ -7,6 +7,7 @@ works away from the repository, the build puts the shader sources into the packa
 - ``package.json``              the package's (its "name" is the ``Packages/<name>`` include root)
 - ``Shaders/``                  the .shader, .hlsl and .cginc files of the repository's Shaders/
 - ``include/``                  Tools~/shaders/include, the test-only stand-ins for Unity's includes
+- ``Tools~/shaders/unity-missing/``  stand-ins for files of Unity packages the shared copies lack
 
 They are taken from the repository around this folder (``../..``), or, when building from an
 sdist, from the ``gpuanim/_package`` the sdist carries. At run time a checkout uses its own
@@ -34,6 +35,11 @@ def shader_sources():
         include = REPO / "Tools~" / "shaders" / "include"
         files += [(p, Path("include") / p.relative_to(include)) for p in sorted(include.rglob("*"))
                   if p.is_file() and p.suffix in SHADER_SUFFIXES]
+        # Stand-ins for files of Unity packages the shared copies of Unity's libraries lack,
+        # where gpuanim.shaders looks for them (package root / Tools~/shaders/unity-missing).
+        missing = REPO / "Tools~" / "shaders" / "unity-missing"
+        files += [(p, Path("Tools~") / "shaders" / "unity-missing" / p.relative_to(missing))
+                  for p in sorted(missing.rglob("*")) if p.is_file() and p.suffix in SHADER_SUFFIXES]
     else:  # an unpacked sdist
         packaged = HERE / PACKAGED
         files = [(p, p.relative_to(packaged)) for p in sorted(packaged.rglob("*")) if p.is_file()]

@@ -1,8 +1,11 @@
 """Compile the package's Unity shaders offline: ShaderLab parsing, keyword variants,
 glslang (HLSL to SPIR-V) and SPIRV-Cross (to GLSL 330 and GLSL ES 3.00).
 
-Unity's own shader includes are replaced by test-only stubs in ``Tools~/shaders/include``;
-the package itself is reachable as ``Packages/com.gpuanimbaker.baker`` like in Unity.
+What the programs include from Unity comes from a *library target* (`gpuanim.unitylib`):
+Unity's real libraries (URP 7.7.1 to 17.2.0 on Vulkan or OpenGL ES 3, the Built-in RP's
+CGIncludes on OpenGL core), found in the shared folder beside the checkout, or the test-only
+stand-ins in ``Tools~/shaders/include`` (the default, and all an installed copy has). The
+package itself is reachable as ``Packages/com.gpuanimbaker.baker`` like in Unity.
 
 Where the shaders come from (`find_package`):
 
@@ -29,7 +32,10 @@ import uuid
 import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple, Union
+
+from . import unitylib
+from .unitylib import STAND_IN, LibraryError, LibraryTarget, library_target
 
 # The shaders of the package, by pipeline (file names under Shaders/).
 PIPELINES = {"builtin": "GPUAnimUnlit.shader", "urp": "GPUAnimUnlitURP.shader"}
@@ -41,6 +47,9 @@ CHECKOUT = HERE.parents[2] if len(HERE.parents) > 2 and HERE.parents[1].name == 
 INSTALLED = HERE / "_package"
 # Where a checkout keeps the test-only stand-ins for Unity's includes.
 CHECKOUT_INCLUDES = Path("Tools~") / "shaders" / "include"
+# Stand-ins for the files of Unity packages that the shared copies of Unity's libraries lack
+# (URP 17's com.unity.render-pipelines.universal-config); searched after the real library.
+CHECKOUT_MISSING = Path("Tools~") / "shaders" / "unity-missing"
 
 
 class ShaderError(Exception):
@@ -143,9 +152,11 @@ def __getattr__(name):
     raise AttributeError("module %r has no attribute %r" % (__name__, name))
 
 
-# Engine keyword sets behind Unity's multi_compile shortcuts ("" = keyword off).
+# Engine keyword sets behind Unity's multi_compile shortcuts ("" = keyword off). Instancing is
+# INSTANCING_ON, as in Unity: the library (Unity's UnityInstancing, or the stand-in) decides
+# UNITY_INSTANCING_ENABLED from it and SHADER_TARGET (3.5 in instancing variants).
 SHORTCUTS = {
-    "multi_compile_instancing": ["", "UNITY_INSTANCING_ENABLED"],
+    "multi_compile_instancing": ["", unitylib.INSTANCING_KEYWORD],
     "multi_compile_fog": ["", "FOG_LINEAR", "FOG_EXP", "FOG_EXP2"],
     "multi_compile_shadowcaster": ["SHADOWS_DEPTH", "SHADOWS_CUBE"],
 }
@@ -169,8 +180,12 @@ class KeywordGroup:
 
     @property
     def engine(self) -> bool:
-        """Set by Unity (instancing, fog, shadows) rather than by the material."""
-        return not self.pragma.startswith("shader_feature")
+        """Set by Unity (instancing, fog, shadows, URP's global keywords such as
+        _CASTING_PUNCTUAL_LIGHT_SHADOW) rather than by the material: a multi_compile shortcut or a
+        global multi_compile. The package's own keywords are local (``*_local``) or shader_feature."""
+        if self.pragma in SHORTCUTS:
+            return True
+        return self.pragma.startswith("multi_compile") and "_local" not in self.pragma
 
 
 @dataclass
@@ -231,18 +246,24 @@ def parse_shader(path: Path) -> Shader:
 
 
 class Compiler:
-    """Compiles pass stages for keyword sets, caching by source hash.
+    """Compiles pass stages for keyword sets and library targets, caching by source hash.
 
     ``work`` is the folder for the compilers' files; without it the compiler makes a
     ``gpuanim-shaders-*`` temp folder and removes it on `close` (or ``with Compiler() as c``,
     or when the compiler is garbage-collected, or at exit). ``package`` is the package's
-    shader sources (default: `default_package`)."""
+    shader sources (default: `default_package`). ``target`` is the library target used when a
+    call names none (default: the stand-ins); ``shared`` the folder holding Unity's libraries
+    (default: `unitylib.find_shared`); ``disabled_workarounds`` names `unitylib.WORKAROUNDS` to
+    leave out (to show that each is needed)."""
 
-    def __init__(self, work: Optional[Path] = None, package: Optional[PackageFiles] = None):
+    def __init__(self, work: Optional[Path] = None, package: Optional[PackageFiles] = None,
+                 target: Union[str, LibraryTarget] = STAND_IN, shared: Optional[Path] = None,
+                 disabled_workarounds: Sequence[str] = ()):
         for tool in ("glslangValidator", "spirv-val", "spirv-cross"):
             if shutil.which(tool) is None:
                 raise ShaderError("%s is not installed; run bash .ci/setup" % tool)
         self.package = package or default_package()
+        self.target = library_target(target)
         if work is None:
             self.work = Path(tempfile.mkdtemp(prefix="gpuanim-shaders-"))
             self._cleanup = weakref.finalize(self, shutil.rmtree, str(self.work), True)
@@ -256,6 +277,8 @@ class Compiler:
             link.unlink()  # a work folder reused for another copy of the package
         if not link.is_symlink():
             link.symlink_to(self.package.root, target_is_directory=True)
+        self.libraries = unitylib.Libraries(self.work, shared, self.package.root / CHECKOUT_MISSING,
+                                            disabled_workarounds)
         self.cache: Dict[str, bytes] = {}
 
     def close(self):
@@ -269,27 +292,76 @@ class Compiler:
     def __exit__(self, *exc):
         self.close()
 
-    def source(self, shader_pass: ShaderPass, keywords: Sequence[str]) -> str:
-        defines = "".join("#define %s 1\n" % k for k in sorted(set(keywords)) if k)
-        return defines + "#line 1\n" + shader_pass.program
+    def _target(self, target) -> LibraryTarget:
+        return self.target if target is None else library_target(target)
 
-    def spirv(self, shader_pass: ShaderPass, stage: str, keywords: Sequence[str]) -> bytes:
-        """SPIR-V of a stage ("vert" or "frag") for a keyword set; validated with spirv-val."""
-        text = self.source(shader_pass, keywords)
-        key = hashlib.sha1((stage + shader_pass.entry[stage] + text).encode()).hexdigest()
+    def source(self, shader_pass: ShaderPass, keywords: Sequence[str], stage: str = "vert",
+               target: Union[str, LibraryTarget, None] = None) -> str:
+        """The text glslang compiles: Unity's predefined macros and the keywords, the target's
+        prelude (`unitylib`), then the program."""
+        target = self._target(target)
+        text = unitylib.predefines(target, stage, keywords, shader_pass.target)
+        if not target.stand_in:
+            try:
+                if self.libraries.needs_core_first(target):
+                    problem = unitylib.core_first_problem(shader_pass.program, self.package.name, self.package.root,
+                                                          self.libraries.names(target))
+                    if problem:
+                        raise ShaderError("%s %s: the %s prelude includes %s first, so the program must too: %s"
+                                          % (target, shader_pass.name, target.library, unitylib.URP_CORE, problem))
+                text += self.libraries.prelude(target)
+            except LibraryError as e:
+                raise ShaderError("%s: %s" % (target, e))
+        return text + "#line 1\n" + shader_pass.program
+
+    def include_dirs(self, target: Union[str, LibraryTarget, None] = None) -> List[Path]:
+        """glslang's -I folders for a target: Unity's library (or the stand-ins), the folder that
+        holds ``Packages/<package>``, and the folder of the .shader files (relative includes)."""
+        target = self._target(target)
+        if target.stand_in:
+            library = [self.package.includes]
+        else:
+            try:
+                library = self.libraries.include_dirs(target)
+            except LibraryError as e:
+                raise ShaderError("%s: %s" % (target, e))
+        return library + [self.work / "include", self.package.shaders]
+
+    def spirv(self, shader_pass: ShaderPass, stage: str, keywords: Sequence[str],
+              target: Union[str, LibraryTarget, None] = None) -> bytes:
+        """SPIR-V of a stage ("vert" or "frag") for a keyword set and library target; validated
+        with spirv-val."""
+        target = self._target(target)
+        text = self.source(shader_pass, keywords, stage, target)
+        key = hashlib.sha1((target.name + stage + shader_pass.entry[stage] + text).encode()).hexdigest()
         if key in self.cache:
             return self.cache[key]
         unique = key + "-" + uuid.uuid4().hex[:8]
         src = self.work / (unique + ".hlsl")
         out = self.work / (unique + ".spv")
         src.write_text(text)
-        run(["glslangValidator", "-D", "-V", "-S", stage, "-e", shader_pass.entry[stage], "--hlsl-dx9-compatible",
-             "-I" + str(self.package.includes), "-I" + str(self.work / "include"), "-I" + str(self.package.shaders),
-             str(src),
-             "-o", str(out)], "glslang: %s %s %s" % (shader_pass.name, stage, " ".join(k for k in keywords if k)))
+        run(["glslangValidator", "-D", "-V", "-S", stage, "-e", shader_pass.entry[stage], "--hlsl-dx9-compatible"]
+            + ["-I" + str(d) for d in self.include_dirs(target)] + [str(src), "-o", str(out)],
+            "glslang (%s): %s %s %s" % (target, shader_pass.name, stage, " ".join(k for k in keywords if k)))
         run(["spirv-val", str(out)], "spirv-val")
         self.cache[key] = out.read_bytes()
+        src.unlink()
+        out.unlink()
         return self.cache[key]
+
+    def preprocess(self, shader_pass: ShaderPass, stage: str, keywords: Sequence[str],
+                   target: Union[str, LibraryTarget, None] = None) -> str:
+        """The program after glslang's preprocessor (``-E``), for a keyword set and target."""
+        target = self._target(target)
+        text = self.source(shader_pass, keywords, stage, target)
+        src = self.work / (uuid.uuid4().hex + ".hlsl")
+        src.write_text(text)
+        try:
+            return run(["glslangValidator", "-D", "-E", "-S", stage, "-e", shader_pass.entry[stage], "--hlsl-dx9-compatible"]
+                       + ["-I" + str(d) for d in self.include_dirs(target)] + [str(src)],
+                       "glslang -E (%s): %s %s" % (target, shader_pass.name, stage))
+        finally:
+            src.unlink()
 
     def glsl(self, spirv: bytes, target: str, stage: str) -> str:
         """Cross-compiles SPIR-V to "330" (GLSL 3.30 core) or "300es" (GLSL ES 3.00), then
@@ -303,7 +375,18 @@ class Compiler:
         out = self.work / ("%s.%s.%s" % (key, target, stage))
         out.write_text(text)
         run(["glslangValidator", "-S", stage, str(out)], "glslang validate GLSL " + target)
+        spv.unlink()
+        out.unlink()
         return text
+
+    def reflect(self, spirv: bytes) -> dict:
+        """SPIRV-Cross's reflection (``--reflect``) of a SPIR-V module, as JSON."""
+        spv = self.work / (uuid.uuid4().hex + ".spv")
+        spv.write_bytes(spirv)
+        try:
+            return json.loads(run(["spirv-cross", str(spv), "--reflect"], "spirv-cross --reflect"))
+        finally:
+            spv.unlink()
 
 
 def run(command: List[str], what: str) -> str:
@@ -313,27 +396,29 @@ def run(command: List[str], what: str) -> str:
     return result.stdout
 
 
-def relevant_groups(compiler: Compiler, shader_pass: ShaderPass, stage: str) -> List[KeywordGroup]:
+def relevant_groups(compiler: Compiler, shader_pass: ShaderPass, stage: str,
+                    target: Union[str, LibraryTarget, None] = None) -> List[KeywordGroup]:
     """The keyword groups whose options change a stage's SPIR-V (Unity strips the rest for
     that stage as identical variants). Each option is tried against the default set."""
     base = [g.options[0] for g in shader_pass.groups]
-    reference = compiler.spirv(shader_pass, stage, base)
+    reference = compiler.spirv(shader_pass, stage, base, target)
     relevant = []
     for i, group in enumerate(shader_pass.groups):
         for option in group.options[1:]:
             keywords = list(base)
             keywords[i] = option
-            if compiler.spirv(shader_pass, stage, keywords) != reference:
+            if compiler.spirv(shader_pass, stage, keywords, target) != reference:
                 relevant.append(group)
                 break
     return relevant
 
 
-def variants(compiler: Compiler, shader_pass: ShaderPass, stage: str) -> List[Tuple[str, ...]]:
+def variants(compiler: Compiler, shader_pass: ShaderPass, stage: str,
+             target: Union[str, LibraryTarget, None] = None) -> List[Tuple[str, ...]]:
     """Every keyword combination a stage can be compiled with, stage-irrelevant groups left at
     their first option: the full product of the package's own keywords and instancing, and
     each other engine keyword option (fog, shadow-caster kinds, punctual shadows) on its own."""
-    groups = relevant_groups(compiler, shader_pass, stage)
+    groups = relevant_groups(compiler, shader_pass, stage, target)
     full = [g for g in groups if not g.engine or g.pragma == "multi_compile_instancing"]
     extra = [g for g in groups if g not in full]
     base = {id(g): g.options[0] for g in shader_pass.groups}
@@ -349,3 +434,60 @@ def variants(compiler: Compiler, shader_pass: ShaderPass, stage: str) -> List[Tu
                     alt[id(group)] = option
                     combos.append(tuple(alt[id(g)] for g in shader_pass.groups))
     return combos
+
+
+def covering_variants(compiler: Compiler, shader_pass: ShaderPass, stage: str,
+                      target: Union[str, LibraryTarget, None] = None) -> List[Tuple[str, ...]]:
+    """A subset of `variants` that still sets every option of every relevant group: the default
+    set, and each other option of each group on its own, each with instancing off and on."""
+    groups = relevant_groups(compiler, shader_pass, stage, target)
+    instancing = [g for g in shader_pass.groups if g.pragma == "multi_compile_instancing"]
+    base = [g.options[0] for g in shader_pass.groups]
+    singles = [tuple(base)]
+    for group in groups:
+        if group in instancing:
+            continue
+        i = shader_pass.groups.index(group)
+        for option in group.options[1:]:
+            keywords = list(base)
+            keywords[i] = option
+            singles.append(tuple(keywords))
+    combos = []
+    for keywords in singles:
+        combos.append(keywords)
+        for group in instancing:
+            if group in groups:
+                i = shader_pass.groups.index(group)
+                combos.append(tuple(keywords[:i]) + (group.options[1],) + tuple(keywords[i + 1:]))
+    return combos
+
+
+@dataclass(frozen=True)
+class BlockLayout:
+    """A uniform block as SPIRV-Cross reflects it: its size and (member, offset) in order."""
+
+    name: str
+    size: int
+    members: Tuple[Tuple[str, int], ...]
+
+    def describe(self) -> str:
+        return "%s %d bytes: %s" % (self.name, self.size, ", ".join("%s@%d" % m for m in self.members))
+
+
+def block_layout(reflection: dict, name: str) -> Optional[BlockLayout]:
+    """The layout of the uniform block ``name`` in a reflection (None: the stage has no such block,
+    because glslang drops a block the entry point never reads; a block it reads keeps every member)."""
+    for ubo in reflection.get("ubos", []):
+        if ubo["name"] == name:
+            members = reflection["types"][ubo["type"]]["members"]
+            return BlockLayout(name, ubo["block_size"], tuple((m["name"], m["offset"]) for m in members))
+    return None
+
+
+def declared_block(preprocessed: str, name: str) -> Optional[str]:
+    """The tokens of ``cbuffer name { ... }`` in preprocessed source, one space apart (None: not
+    declared). It tells the layout of stages whose SPIR-V dropped the block."""
+    m = re.search(r"\bcbuffer\s+%s\s*\{([^}]*)\}" % re.escape(name), preprocessed)
+    if m is None:
+        return None
+    return " ".join(re.findall(r"\w+|[^\w\s]", m.group(1)))

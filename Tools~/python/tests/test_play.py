@@ -1,6 +1,9 @@
 """The shaders' vertex stage, executed on llvmpipe over maps baked from real animations,
 against Blender's frames: frame times, in-between times, play modes, afterimage copies,
-instancing, fades and every pass."""
+instancing, fades and every pass; compiled against the stand-ins (the default) and against
+Unity's real libraries (../shared/unity-srp, ../shared/unity-builtin: URP 10.10.1 on OpenGL
+ES 3 and on Vulkan's reversed Z, the Built-in RP on OpenGL core), where instances stand at
+their own object matrices."""
 import os
 import shutil
 from pathlib import Path
@@ -11,9 +14,17 @@ import pytest
 from gpuanim.decode import decode_clip, quantization_bound
 from gpuanim.maps import load_maps
 from gpuanim.play import Afterimage, Instance, Player
-from gpuanim.shaders import Compiler
+from gpuanim import unitylib
+from gpuanim.shaders import Compiler, ShaderError
 from gpuanim.testdata import load_clips, write_frames, write_job
-from test_real_bundles import BAKE, TESTDATA, run_bake
+from test_real_bundles import BAKE, REPO_ROOT, TESTDATA, run_bake
+
+SHARED = REPO_ROOT.parent / "shared"
+needs_unity = pytest.mark.skipif(unitylib.find_shared(SHARED) is None,
+                                 reason=f"Unity's shader libraries are not at {SHARED} (../shared/unity-srp, ../shared/unity-builtin)")
+# Unity's real libraries, one per API convention: GLES3 (clip z in [-w, w], near at -1), Vulkan
+# (reversed Z: near at 1), and the Built-in RP on OpenGL core.
+REAL = {"urp-10.10.1/gles3": "urp", "urp-10.10.1/vulkan": "urp", "builtin-2019.4.1/glcore": "builtin"}
 
 # Float32 decoding and timing on the GPU: the spec's allowance is 1e-6 of the largest
 # coordinate; the vertex stage also turns time into a frame weight in float32, which moves
@@ -37,7 +48,7 @@ class Bundles:
 
     def __init__(self, root: Path):
         self.root, self.bundles, self.clips, self.jobs = root, {}, {}, {}
-        self.compiler = Compiler(root / "shaders")
+        self.compiler = Compiler(root / "shaders", shared=SHARED)
 
     def reference(self, asset: str):
         if asset not in self.clips:
@@ -315,6 +326,114 @@ def test_every_pass_animates(bundles, walk, pipeline, pass_name):
     assert np.abs(other - still).max() > 1.0, "the pass does not animate"
 
 
+@needs_unity
+@pytest.mark.parametrize("precision", PRECISIONS)
+@pytest.mark.parametrize("asset", ASSETS)
+@pytest.mark.parametrize("library", sorted(REAL))
+def test_frame_times_decode_within_bound_through_unitys_libraries(bundles, asset, precision, library):
+    """The same bound as the stand-ins' test, with the pass compiled against Unity's own files."""
+    bundle = bundles.bake(asset, precision)
+    for reference in bundles.reference(asset):
+        player = Player(bundle, reference["name"], REAL[library], "loop" if reference["loop"] else "once",
+                        compiler=bundles.compiler, library=library)
+        assert player.library.name == library and "unity_ObjectToWorld" in player.glsl
+        m, clip = player.manifest, player.clip
+        got = player.run(frame_times(clip)).positions[:, 0, 0]
+        expected = reference["positions"].astype(np.float64)
+        error = np.abs(got - expected)
+        limit = quantization_bound(m, expected) + allowance(m)
+        assert (error <= limit).all(), "%s %s %s: worst %.3g" % (library, asset, clip.name, error.max())
+
+
+def transform(matrix, points):
+    """points (..., 3) through a 4x4 matrix (rows), divided by w."""
+    h = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], axis=-1) @ np.asarray(matrix).T
+    return h[..., :3] / h[..., 3:4]
+
+
+def placement(angle, scale, offset):
+    """An object-to-world matrix: a rotation about y, a uniform scale and a translation."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c * scale, 0, s * scale, offset[0]], [0, scale, 0, offset[1]],
+                     [-s * scale, 0, c * scale, offset[2]], [0, 0, 0, 1]])
+
+
+@needs_unity
+@pytest.mark.parametrize("library", sorted(REAL))
+def test_instances_stand_at_their_own_object_matrices(bundles, walk, library):
+    """Two instances of one instanced draw, each with its own unity_ObjectToWorld (Unity's
+    unity_Builtins0Array[i]) and time offset, come out where their matrices put their poses;
+    a third instance (Unity sizes the arrays per draw) too."""
+    bundle = walk[0]
+    pipeline = REAL[library]
+    single = Player(bundle, "Walk", pipeline, "loop", compiler=bundles.compiler, library=library)
+    instanced = Player(bundle, "Walk", pipeline, "loop", instancing=True, compiler=bundles.compiler, library=library)
+    assert "unity_Builtins0Array" in instanced.glsl and "GPUAnimInstanceArray" in instanced.glsl
+    a, b, c = placement(0.3, 1.0, (5.0, 0.0, -2.0)), placement(-1.2, 0.5, (-40.0, 3.0, 25.0)), placement(2.0, 2.0, (0, -9, 0))
+    t, offset = 0.9, 0.3
+    instances = [Instance(object_to_world=a), Instance(offset=offset, object_to_world=b)]
+    both = instanced.run([t], instances=instances).positions[0, :, 0]
+    here, there = single.run([t]).positions[0, 0, 0], single.run([t + offset]).positions[0, 0, 0]
+    size = np.abs(walk[1].manifest.bounds_max).max()
+    np.testing.assert_allclose(both[0], transform(a, here), atol=1e-5 * size)
+    np.testing.assert_allclose(both[1], transform(b, there), atol=1e-5 * size)
+    assert np.linalg.norm(both[0].mean(0) - both[1].mean(0)) > 40, "the instances stand in one place"
+    three = instanced.run([t], instances=instances + [Instance(object_to_world=c)]).positions[0, :, 0]
+    np.testing.assert_allclose(three[2], transform(c, here), atol=2e-5 * size)
+    np.testing.assert_allclose(three[:2], both, atol=1e-5 * size)
+    # One matrix without instancing: unity_ObjectToWorld of UnityPerDraw.
+    alone = single.run([t], instances=[Instance(object_to_world=b)]).positions[0, 0, 0]
+    np.testing.assert_allclose(alone, transform(b, here), atol=1e-5 * size)
+
+
+def test_the_stand_ins_refuse_instances_at_different_matrices(bundles, walk):
+    instanced = Player(walk[0], "Walk", "urp", "loop", instancing=True, compiler=bundles.compiler)
+    with pytest.raises(ValueError, match="real library target"):
+        instanced.run([0.5], instances=[Instance(), Instance(object_to_world=placement(0, 1, (1, 0, 0)))])
+
+
+@pytest.mark.parametrize("library", [None] + [pytest.param(n, marks=needs_unity) for n in sorted(REAL)])
+def test_view_projection_is_unity_matrix_vp(bundles, walk, library):
+    pipeline = REAL.get(library, "urp")
+    player = Player(walk[0], "Walk", pipeline, "loop", compiler=bundles.compiler, library=library)
+    object_space = player.run([0.4]).positions[0, 0, 0]
+    size = np.abs(walk[1].manifest.bounds_max).max()
+    n, f = 1.0, 10 * size
+    projection = np.array([[1.2, 0, 0, 0], [0, 1.6, 0, 0], [0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)], [0, 0, -1, 0]])
+    view = placement(0.0, 1.0, (0.0, 0.0, -3 * size))
+    vp = projection @ view
+    got = player.run([0.4], view_projection=vp).positions[0, 0, 0]
+    np.testing.assert_allclose(got, transform(vp, object_space), atol=1e-5)
+    assert np.abs(got - object_space).max() > 0.1
+
+
+@needs_unity
+@pytest.mark.parametrize("library", ["urp-10.10.1/gles3", "urp-10.10.1/vulkan", "urp-17.2.0/gles3", "urp-17.2.0/vulkan"])
+@pytest.mark.parametrize("pass_name", ["ShadowCaster", "DepthOnly"])
+def test_depth_passes_animate_and_clamp_shadows_to_the_apis_near_plane(bundles, walk, library, pass_name):
+    """Through Unity's URP: the depth passes show the forward pass's pose; the shadow caster
+    clamps clip z to UNITY_NEAR_CLIP_VALUE, -1 on GLES3 and 1 on Vulkan (reversed Z)."""
+    bundle = walk[0]
+    forward = Player(bundle, "Walk", "urp", "loop", compiler=bundles.compiler, library=library).run([0.37]).positions
+    other = Player(bundle, "Walk", "urp", "loop", pass_name=pass_name, compiler=bundles.compiler,
+                   library=library).run([0.37]).positions
+    tight = 1e-5 * np.abs(walk[1].manifest.bounds_max).max()
+    assert np.abs(forward[..., :2] - other[..., :2]).max() <= tight
+    z = forward[..., 2]
+    assert (z > 1).any() and (z < -1).any(), "the pose does not cross either near plane; the clamp is untested"
+    if pass_name == "ShadowCaster":
+        z = np.minimum(z, 1.0) if unitylib.library_target(library).reversed_z else np.maximum(z, -1.0)
+    assert np.abs(z - other[..., 2]).max() <= tight
+
+
+@needs_unity
+def test_a_library_for_the_other_pipeline_is_refused(bundles, walk):
+    with pytest.raises(ShaderError, match="cannot compile the urp shader"):
+        Player(walk[0], "Walk", "urp", compiler=bundles.compiler, library="builtin-2019.4.1/glcore")
+    with pytest.raises(ShaderError, match="unknown library target 'urp-9.9.9/metal'"):
+        Player(walk[0], "Walk", "urp", compiler=bundles.compiler, library="urp-9.9.9/metal")
+
+
 def test_gpuanim_play_cli_writes_positions(bundles, walk, tmp_path):
     import subprocess
     import sys
@@ -473,6 +592,11 @@ BAD_INPUT = [
     ("anim-step-minus-inf", ["--clip", "Wave", "--times", "0", "--anim-step", "-inf", "--out", "x.npy"],
      ["--anim-step", "-inf"]),
     ("times-missing", ["--clip", "Wave", "--out", "x.npy"], ["--times", "required"]),
+    ("library-unknown", ["--clip", "Wave", "--times", "0", "--library", "urp-9.9.9/metal", "--out", "x.npy"],
+     ["--library", "urp-9.9.9/metal", "urp-10.10.1/gles3"]),
+    ("library-of-the-other-pipeline", ["--clip", "Wave", "--times", "0", "--library", "builtin-2019.4.1/glcore",
+                                       "--pipeline", "urp", "--out", "x.npy"],
+     ["--library", "builtin-2019.4.1/glcore", "--pipeline builtin"]),
 ]
 
 
@@ -534,6 +658,31 @@ def test_success_message_names_the_file_and_the_shape_it_holds(small, tmp_path):
                                    % (tmp_path / "trail.npy", SMALL_VERTICES)), trail.stdout
     assert np.load(tmp_path / "trail.npy").shape == (2, 4, SMALL_VERTICES, 3)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["trail.npy", "x.npy"], "a partial file was left behind"
+
+
+@needs_unity
+def test_library_option_plays_through_unitys_libraries(small, tmp_path):
+    for library, pipeline in [("urp-10.10.1/vulkan", "urp"), ("builtin-2019.4.1/glcore", "builtin")]:
+        result = play([small, "--clip", "Wave", "--times", "0.1,0.6", "--pipeline", pipeline, "--library", library,
+                       "--out", "real.npy"], tmp_path)
+        assert result.returncode == 0, result.stderr
+        with Compiler(shared=SHARED) as compiler:
+            expected = Player(small, "Wave", pipeline, compiler=compiler, library=library).run([0.1, 0.6]).positions[:, 0, 0]
+            stand_in = Player(small, "Wave", pipeline, compiler=compiler).run([0.1, 0.6]).positions[:, 0, 0]
+        np.testing.assert_array_equal(np.load(tmp_path / "real.npy"), expected)
+        np.testing.assert_allclose(expected, stand_in, atol=1e-6)
+
+
+def test_library_option_without_unitys_libraries_says_where_they_go(small, tmp_path):
+    env = dict(os.environ, GPUANIM_UNITY_SHARED=str(tmp_path / "nowhere"))
+    lib = tmp_path / "lib"  # a copy away from the checkout: no ../shared to fall back on
+    shutil.copytree(PYTHON_ROOT / "gpuanim", lib / "gpuanim", ignore=shutil.ignore_patterns("__pycache__", "_package"))
+    env["PYTHONPATH"] = str(lib)
+    result = subprocess.run([sys.executable, "-m", "gpuanim.play", str(small), "--clip", "Wave", "--times", "0",
+                             "--pipeline", "urp", "--library", "urp-10.10.1/gles3", "--package", str(CHECKOUT),
+                             "--out", "x.npy"], cwd=str(tmp_path), capture_output=True, text=True, env=env, timeout=300)
+    assert_one_line_error(result, "--library", "not found", "GPUANIM_UNITY_SHARED")
+    assert not (tmp_path / "x.npy").exists()
 
 
 def test_the_copies_limit_itself_is_accepted(small, tmp_path):

@@ -89,8 +89,8 @@ def test_urp_material_properties_are_all_in_unity_per_material():
     for name, kind in properties(SHADER_FILES["urp"].read_text()):
         if name in RENDER_STATE:
             continue
-        if kind == "2D":
-            assert "sampler2D %s;" % name in text, name
+        if kind == "2D":  # a texture, outside the cbuffer: sampler2D or Core's TEXTURE2D macros
+            assert re.search(r"(\bsampler2D\s+%s;|\bTEXTURE2D(_FLOAT|_HALF)?\(%s\);)" % (name, name), text), name
             continue
         assert name in declared, "%s is not in UnityPerMaterial" % name
     assert "_MainTex_ST" in declared and "_AnimMap_TexelSize" in declared
@@ -119,3 +119,20 @@ def test_custom_editor_is_the_packages_shader_gui(pipeline):
     namespace, _, name = editor.rpartition(".")
     source = (REPO_ROOT / "Editor" / (name + ".cs")).read_text()
     assert "namespace %s" % namespace in source and "class %s : ShaderGUI" % name in source
+
+
+def test_the_stand_ins_decide_instancing_like_unity(tmp_path):
+    """INSTANCING_ON (never UNITY_INSTANCING_ENABLED from the harness) at the pass's target 3.0
+    is compiled at 3.5, and the stand-in enables instancing from it: the per-instance
+    properties move to the instancing buffer."""
+    from gpuanim.shaders import SHORTCUTS
+    from gpuanim.unitylib import INSTANCING_KEYWORD
+    assert SHORTCUTS["multi_compile_instancing"] == ["", INSTANCING_KEYWORD] == ["", "INSTANCING_ON"]
+    compiler = Compiler(tmp_path)
+    shader_pass = parse_shader(SHADER_FILES["builtin"]).pass_named("Unlit")
+    base = [g.options[0] for g in shader_pass.groups]
+    on = [INSTANCING_KEYWORD if g.pragma == "multi_compile_instancing" else g.options[0] for g in shader_pass.groups]
+    text = compiler.source(shader_pass, on, "vert")
+    assert "#define SHADER_TARGET 35" in text and "#define UNITY_INSTANCING_ENABLED" not in text
+    blocks = lambda keywords: {u["name"] for u in compiler.reflect(compiler.spirv(shader_pass, "vert", keywords))["ubos"]}
+    assert "UnityInstancing_GPUAnimInstance" in blocks(on) and "UnityInstancing_GPUAnimInstance" not in blocks(base)
