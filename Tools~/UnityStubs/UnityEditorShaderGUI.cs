@@ -28,7 +28,6 @@ namespace UnityEditor
         public float floatValue { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public Vector4 vectorValue { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public Color colorValue { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
-        public Texture textureValue { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public bool hasMixedValue { get { throw new NotImplementedException(); } }
     }
 
