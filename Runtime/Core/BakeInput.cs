@@ -22,9 +22,22 @@ namespace GPUAnimBaker
             frame < FrameSources.Count ? FrameSources[frame] : $"clip '{Name}' frame {frame}";
     }
 
+    /// <summary>What the bake does with the root's own animation (root motion, root scale).</summary>
+    public enum RootMotion
+    {
+        /// <summary>The pose relative to the root at every frame: root motion and root scale are removed (the clip plays in place).</summary>
+        InPlace,
+
+        /// <summary>The pose relative to the root's rest transform: root motion and root scale are in the vertices.</summary>
+        BakedIn
+    }
+
     /// <summary>Bake options an artist chooses.</summary>
     public sealed class BakeSettings
     {
+        /// <summary>In place by default: a crowd moves its instances itself.</summary>
+        public RootMotion RootMotion = RootMotion.InPlace;
+
         public Precision Precision = Precision.Rgb24;
         public Layout Layout = Layout.PerClip;
         public int MaxWidth = LayoutPlan.DefaultMaxWidth;

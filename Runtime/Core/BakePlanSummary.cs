@@ -25,6 +25,10 @@ namespace GPUAnimBaker
                 text.AppendLine(string.Format(CultureInfo.InvariantCulture, "  {0}: {1} frames, {2:0.###} s, {3}",
                     plan.Clips[i].Name, frames.Frames, frames.Length, frames.Loop ? "loop" : "once"));
             }
+            text.AppendLine(SkinningRule.Describe(request.Model.SkinQualities));
+            text.AppendLine(request.Maps.RootMotion == RootMotion.InPlace
+                ? "Root motion: removed, the clips play in place (move the instances yourself)"
+                : "Root motion: baked into the vertices (the bounds hold the whole path)");
             text.AppendLine("Maps:");
             var filter = MapSampling.Filter(layout.Precision, layout.RowsPerFrame) == MapFilter.Bilinear ? "bilinear" : "point";
             var perTexel = layout.Precision == Precision.Half ? 8 : 3;

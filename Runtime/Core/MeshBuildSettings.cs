@@ -14,5 +14,11 @@ namespace GPUAnimBaker
 
         /// <summary>Largest offset one trail copy may be moved from the previous one (model units), so bounds hold the trail.</summary>
         public float TrailOffsetX, TrailOffsetY, TrailOffsetZ;
+
+        /// <summary>
+        /// Keep the maps and the baked mesh readable from scripts (Read/Write) in players, for CPU access
+        /// to their data. Off by default: a readable texture or mesh keeps a second copy in CPU memory.
+        /// </summary>
+        public bool KeepReadable;
     }
 }

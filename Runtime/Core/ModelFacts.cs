@@ -26,5 +26,8 @@ namespace GPUAnimBaker
 
         /// <summary>Names of the distinct source materials, in the order the baked materials are made.</summary>
         public readonly List<string> Materials = new List<string>();
+
+        /// <summary>Each skinned renderer's SkinQuality as Unity numbers it (0 Auto, 1, 2, 4 bones).</summary>
+        public readonly List<int> SkinQualities = new List<int>();
     }
 }

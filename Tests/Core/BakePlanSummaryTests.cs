@@ -65,5 +65,15 @@ namespace GPUAnimBaker.Tests
         [TestCase(41472L, "40.5 KiB")]
         [TestCase(1677722L, "1.6 MiB")]
         public void Bytes_Readable(long bytes, string text) => Assert.AreEqual(text, BakePlanSummary.Bytes(bytes));
+
+        [TestCase(new[] { 0, 0 }, "Skinning: 4 bones per vertex (the renderers use Auto, baked at 4 whatever the quality level)")]
+        [TestCase(new[] { 2 }, "Skinning: 2 bones per vertex (as the model sets them)")]
+        [TestCase(new[] { 0, 1 }, "Skinning: 1 or 4 bones per vertex (1 renderer(s) at Auto baked at 4, the others as the model sets them)")]
+        public void Skinning_IsFourBonesUnlessTheModelSaysOtherwise(int[] qualities, string line)
+        {
+            Assert.AreEqual(line, SkinningRule.Describe(qualities));
+            Assert.AreEqual(4, SkinningRule.BakedBones(SkinningRule.Auto));
+            Assert.AreEqual(2, SkinningRule.BakedBones(2));
+        }
     }
 }
