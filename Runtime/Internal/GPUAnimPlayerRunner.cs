@@ -19,10 +19,14 @@ namespace GPUAnimBaker.Internal
         static readonly List<GPUAnimPlayer> Notify = new List<GPUAnimPlayer>();
         float timeScale = 1f;
 
-        // Statics survive entering play mode without a domain reload: start clean each time.
+        // Statics survive entering play mode without a domain reload: start clean each time. The host
+        // is HideAndDontSave, which neither the scene revert on leaving play mode nor a domain reload
+        // destroys: every runner of an earlier session goes first (RunnerSessions), or each session
+        // would add one more clock advance per frame.
         [RuntimeInitializeOnLoadMethod(RuntimeInitializeLoadType.SubsystemRegistration)]
         static void ResetStatics()
         {
+            RunnerSessions.Start(Resources.FindObjectsOfTypeAll<GPUAnimPlayerRunner>(), DestroyHost);
             instance = null;
             Scheduler.Clear();
             Unscaled.Clear();
@@ -32,11 +36,28 @@ namespace GPUAnimBaker.Internal
         [RuntimeInitializeOnLoadMethod(RuntimeInitializeLoadType.BeforeSceneLoad)]
         static void Create()
         {
-            if (instance != null) return;
-            var host = new GameObject("GPUAnimPlayerRunner") { hideFlags = HideFlags.HideAndDontSave };
-            DontDestroyOnLoad(host);
-            instance = host.AddComponent<GPUAnimPlayerRunner>();
-            instance.timeScale = Time.timeScale;
+            instance = RunnerSessions.Ensure(instance, () =>
+            {
+                var host = new GameObject("GPUAnimPlayerRunner") { hideFlags = HideFlags.HideAndDontSave };
+                DontDestroyOnLoad(host);
+                var runner = host.AddComponent<GPUAnimPlayerRunner>();
+                runner.timeScale = Time.timeScale;
+                // In the Editor, leaving play mode raises Application.quitting too.
+                Application.quitting += EndSession;
+                return runner;
+            });
+        }
+
+        static void EndSession()
+        {
+            Application.quitting -= EndSession;
+            RunnerSessions.End(instance, DestroyHost);
+            instance = null;
+        }
+
+        static void DestroyHost(GPUAnimPlayerRunner runner)
+        {
+            if (runner != null) DestroyImmediate(runner.gameObject);
         }
 
         public static void Schedule(GPUAnimPlayer player, double time, bool unscaled)
