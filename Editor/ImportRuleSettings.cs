@@ -1,4 +1,5 @@
 using System.IO;
+using UnityEditor;
 using UnityEngine;
 
 namespace GPUAnimBaker.Editor
@@ -13,12 +14,27 @@ namespace GPUAnimBaker.Editor
         public const string Path = "ProjectSettings/GPUAnimBakerSettings.json";
 
         /// <summary>The scope on disk; empty (nothing in scope) when the file is missing or unreadable.</summary>
-        public static ImportScope Load()
+        public static ImportScope Load() => Parse(ReadText());
+
+        /// <summary>The settings file's text; "" when there is none or it cannot be read.</summary>
+        public static string ReadText()
         {
-            if (!File.Exists(Path)) return new ImportScope();
             try
             {
-                return JsonUtility.FromJson<ImportScope>(File.ReadAllText(Path)) ?? new ImportScope();
+                return File.Exists(Path) ? File.ReadAllText(Path) : "";
+            }
+            catch (IOException)
+            {
+                return "";
+            }
+        }
+
+        public static ImportScope Parse(string text)
+        {
+            if (string.IsNullOrEmpty(text)) return new ImportScope();
+            try
+            {
+                return JsonUtility.FromJson<ImportScope>(text) ?? new ImportScope();
             }
             catch (System.ArgumentException e)
             {
@@ -27,6 +43,16 @@ namespace GPUAnimBaker.Editor
             }
         }
 
-        public static void Save(ImportScope scope) => File.WriteAllText(Path, JsonUtility.ToJson(scope, true) + "\n");
+        /// <summary>
+        /// Writes the scope, registers its import dependencies and, with <paramref name="refresh"/>, refreshes,
+        /// so the models whose entry was added or removed re-import (a removed folder's models go back to
+        /// their own import settings). A caller that re-imports the models itself passes false.
+        /// </summary>
+        public static void Save(ImportScope scope, bool refresh = true)
+        {
+            File.WriteAllText(Path, JsonUtility.ToJson(scope, true) + "\n");
+            ImportRuleDependencies.Register();
+            if (refresh) AssetDatabase.Refresh();
+        }
     }
 }

@@ -31,7 +31,9 @@ namespace GPUAnimBaker.Editor
             if (!OutputNames.IsUnderAssets(modelPath))
                 throw new BakeException(modelPath, "is in a read-only package; copy the model into Assets/ and normalize the copy");
             var scope = ImportRuleSettings.Load();
-            if (scope.Mark(AssetDatabase.AssetPathToGUID(modelPath))) ImportRuleSettings.Save(scope);
+            // Saved without a refresh: the forced import below applies the rules even to a model imported
+            // before it declared its import-rule dependencies.
+            if (scope.Mark(AssetDatabase.AssetPathToGUID(modelPath))) ImportRuleSettings.Save(scope, false);
             AssetDatabase.ImportAsset(modelPath, ImportAssetOptions.ForceUpdate);
         }
 
@@ -59,7 +61,7 @@ namespace GPUAnimBaker.Editor
         {
             var scope = ImportRuleSettings.Load();
             if (!scope.AddFolder(folder)) return;
-            ImportRuleSettings.Save(scope);
+            ImportRuleSettings.Save(scope, false);
             foreach (var guid in AssetDatabase.FindAssets("t:Model", new[] { OutputNames.Normalize(folder) }))
                 AssetDatabase.ImportAsset(AssetDatabase.GUIDToAssetPath(guid), ImportAssetOptions.ForceUpdate);
         }

@@ -1,3 +1,4 @@
+using System.Collections.Generic;
 using NUnit.Framework;
 
 namespace GPUAnimBaker.Tests
@@ -88,6 +89,94 @@ namespace GPUAnimBaker.Tests
                 ImportAnimation = true, AnimationType = "Legacy", AnimationCompression = "Off", OptimizeGameObjects = false
             });
             Assert.AreEqual(0, changes.Count);
+        }
+
+        static readonly string[] Models =
+        {
+            "Assets/Baked/Fox.fbx", "Assets/Baked/Deep/Wolf.fbx", "Assets/BakedOld/Fox.fbx", "Assets/Other/Bird.fbx",
+            "Assets/Root.fbx", "assets/baked/Cat.fbx"
+        };
+
+        static string GuidOf(string path) => "guid-" + path.ToLowerInvariant();
+
+        /// <summary>
+        /// What Unity records for a model at import: the value of each custom dependency it declared
+        /// (null for a name nobody registered). A model re-imports when that record differs from now.
+        /// </summary>
+        static string Record(ImportScope scope, string path)
+        {
+            var registered = new HashSet<string>(ImportRuleDependency.Registered(scope));
+            var values = ImportRuleDependency.NamesOf(path, GuidOf(path))
+                .ConvertAll(n => n + "=" + (registered.Contains(n) ? ImportRuleDependency.RuledValue : "null"));
+            return string.Join(";", values.ToArray());
+        }
+
+        static List<string> Reimported(ImportScope before, ImportScope after)
+        {
+            var models = new List<string>();
+            foreach (var model in Models)
+                if (Record(before, model) != Record(after, model)) models.Add(model);
+            return models;
+        }
+
+        static ImportScope Scope(string[] folders, params string[] marked)
+        {
+            var scope = new ImportScope();
+            foreach (var folder in folders) scope.AddFolder(folder);
+            foreach (var path in marked) scope.Mark(GuidOf(path));
+            return scope;
+        }
+
+        [Test]
+        public void Dependency_ARegisteredNameOfTheModelIsExactlyItsCoverage()
+        {
+            var scopes = new[]
+            {
+                Scope(new string[0]), Scope(new[] { "Assets/Baked" }), Scope(new[] { "Assets/BAKED/" }),
+                Scope(new[] { "Assets" }), Scope(new[] { "Assets/Baked/Deep" }, "Assets/Other/Bird.fbx"),
+                Scope(new string[0], "Assets/Root.fbx")
+            };
+            foreach (var scope in scopes)
+            {
+                var registered = new HashSet<string>(ImportRuleDependency.Registered(scope));
+                foreach (var model in Models)
+                    Assert.AreEqual(scope.Covers(model, GuidOf(model)),
+                        ImportRuleDependency.NamesOf(model, GuidOf(model)).Exists(registered.Contains),
+                        $"{model} in scope [{string.Join(", ", scope.Folders.ToArray())}] + {scope.MarkedModels.Count} mark(s)");
+            }
+        }
+
+        [Test]
+        public void Dependency_InstallingWithNoScopeReimportsNoModel()
+        {
+            // Before the package: nothing registered. After: the empty scope registers nothing.
+            Assert.AreEqual(0, ImportRuleDependency.Registered(new ImportScope()).Count);
+            CollectionAssert.IsEmpty(Reimported(new ImportScope(), new ImportScope()));
+        }
+
+        [Test]
+        public void Dependency_AddingOrRemovingAFolderReimportsOnlyTheModelsBelowIt()
+        {
+            var before = Scope(new[] { "Assets/Other" });
+            var after = Scope(new[] { "Assets/Other", "Assets/Baked" });
+            var below = new List<string> { "Assets/Baked/Fox.fbx", "Assets/Baked/Deep/Wolf.fbx", "assets/baked/Cat.fbx" };
+            CollectionAssert.AreEqual(below, Reimported(before, after));
+            CollectionAssert.AreEqual(below, Reimported(after, before), "removing the folder reverts exactly its models");
+        }
+
+        [Test]
+        public void Dependency_MarkingAModelReimportsOnlyIt()
+        {
+            CollectionAssert.AreEqual(new List<string> { "Assets/Root.fbx" },
+                Reimported(Scope(new[] { "Assets/Baked" }), Scope(new[] { "Assets/Baked" }, "Assets/Root.fbx")));
+        }
+
+        [Test]
+        public void Dependency_ValueCarriesTheRulesVersion()
+        {
+            StringAssert.Contains(ImportRuleDependency.RulesVersion.ToString(), ImportRuleDependency.RuledValue);
+            StringAssert.StartsWith(ImportRuleDependency.Prefix, ImportRuleDependency.FolderName("Assets/X"));
+            Assert.AreEqual(ImportRuleDependency.FolderName("Assets/Baked/"), ImportRuleDependency.FolderName("assets\\BAKED"));
         }
     }
 }
