@@ -20,6 +20,7 @@ namespace GPUAnimBaker.Editor
             {
                 var mesh = renderer.sharedMesh;
                 facts.SkinnedRenderers++;
+                facts.SkinQualities.Add((int)renderer.quality);
                 facts.VertexCount += mesh.vertexCount;
                 var materials = renderer.sharedMaterials;
                 for (var s = 0; s < mesh.subMeshCount && s < materials.Length; s++)

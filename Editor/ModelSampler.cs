@@ -32,18 +32,26 @@ namespace GPUAnimBaker.Editor
                 var root = instance.transform;
                 root.position = Vector3.zero;
                 root.rotation = Quaternion.identity;
-                var sampled = new SampledModel { RootScale = root.localScale };
+                var restScale = root.localScale;
+                // The root's rest transform, before any clip moves it: BakedIn bakes the pose relative to it.
+                var rest = root.worldToLocalMatrix;
+                var sampled = new SampledModel { RootScale = restScale };
                 sampled.Input = new BakeInput { Name = plan.ModelName };
                 sampled.Input.Settings.Precision = settings.Precision;
                 sampled.Input.Settings.Layout = settings.Layout;
                 sampled.Input.Settings.MaxWidth = settings.MaxWidth;
                 sampled.Input.Settings.MaxHeight = settings.MaxHeight;
                 sampled.Input.Settings.SampleRate = plan.SampleRate;
+                sampled.Input.Settings.RootMotion = settings.RootMotion;
                 sampled.Input.Source.Tool = SourceTool;
                 sampled.Input.Source.Input = source.Facts.AssetPath;
 
                 var animation = instance.GetComponentInChildren<Animation>(true);
                 var renderers = ModelReader.SkinnedRenderers(instance);
+                // BakeMesh skins with the renderer's quality, and Auto follows the Editor's quality level:
+                // bake Auto at 4 bones so the result does not depend on the level (SkinningRule).
+                foreach (var renderer in renderers)
+                    renderer.quality = (SkinQuality)SkinningRule.BakedBones((int)renderer.quality);
                 var vertexCount = source.Facts.VertexCount;
                 long total = 0, done = 0;
                 foreach (var frames in plan.Frames) total += frames.Frames;
@@ -51,9 +59,13 @@ namespace GPUAnimBaker.Editor
                 for (var c = 0; c < plan.Clips.Count; c++)
                 {
                     var choice = plan.Clips[c];
-                    var state = animation[choice.Name];
+                    var state = StateOf(animation, choice.Name);
                     if (state == null)
                         throw new BakeException(source.Facts.AssetPath, $"the Animation component has no clip '{choice.Name}'; re-import the model");
+                    // Every clip starts from the rest pose of the root, whatever the previous clip left.
+                    root.position = Vector3.zero;
+                    root.rotation = Quaternion.identity;
+                    root.localScale = restScale;
                     var frames = plan.Frames[c];
                     var clip = new ClipFrames { Name = choice.Name, Length = frames.Length, Loop = frames.Loop };
                     animation.Stop();
@@ -74,7 +86,8 @@ namespace GPUAnimBaker.Editor
                             renderer.BakeMesh(baked);
                             if (baked.vertexCount != renderer.sharedMesh.vertexCount || at + 3 * baked.vertexCount > xyz.Length)
                                 throw new BakeException(renderer.name, "BakeMesh gave another vertex count than the mesh has; re-import the model");
-                            var matrix = ToRoot(root, renderer.transform);
+                            var toRoot = settings.RootMotion == RootMotion.BakedIn ? rest : root.worldToLocalMatrix;
+                            var matrix = ToRoot(toRoot, renderer.transform);
                             at = AppendPositions(baked, matrix, xyz, at);
                             if (c == 0 && f == 0) sampled.Parts.Add(ReadPart(renderer, baked, matrix, source.Materials));
                         }
@@ -95,10 +108,24 @@ namespace GPUAnimBaker.Editor
 
         /// <summary>
         /// BakeMesh output to root space. BakeMesh(Mesh) bakes with the renderer's position and rotation
-        /// but not its scale (Unity 2019.4 to 6), so the renderer side has no scale.
+        /// but not its scale (Unity 2019.4 to 6), so the renderer side has no scale. <paramref name="worldToRoot"/>
+        /// is the root's transform at this frame (in place) or at rest (root motion baked in).
         /// </summary>
-        static Matrix4x4 ToRoot(Transform root, Transform renderer) =>
-            root.worldToLocalMatrix * Matrix4x4.TRS(renderer.position, renderer.rotation, Vector3.one);
+        static Matrix4x4 ToRoot(Matrix4x4 worldToRoot, Transform renderer) =>
+            worldToRoot * Matrix4x4.TRS(renderer.position, renderer.rotation, Vector3.one);
+
+        /// <summary>
+        /// The state that plays <paramref name="clipName"/>: the state of that name, else the state whose clip has
+        /// that name (a prefab may hold a clip under another state name, as AddClip(clip, "Other") does).
+        /// </summary>
+        static AnimationState StateOf(Animation animation, string clipName)
+        {
+            var named = animation[clipName];
+            if (named != null) return named;
+            foreach (AnimationState state in animation)
+                if (state.clip != null && state.clip.name == clipName) return state;
+            return null;
+        }
 
         static int AppendPositions(Mesh mesh, Matrix4x4 matrix, float[] xyz, int at)
         {

@@ -1,5 +1,6 @@
 // Test-only stubs: Legacy animation. Each member verified in UnityCsReference 2019.4.41f1 and 6000.0.22f1.
 using System;
+using System.Collections;
 
 namespace UnityEngine
 {
@@ -21,8 +22,9 @@ namespace UnityEngine
 
     // 2019.4: artifacts/generated/OldBindingsForCsProjects/Animation/AnimationsBindings.gen.cs;
     // 6000: Modules/Animation/ScriptBindings/Animation.bindings.cs
-    public sealed class Animation : Behaviour
+    public sealed class Animation : Behaviour, IEnumerable
     {
+        public IEnumerator GetEnumerator() { throw new NotImplementedException(); }
         public AnimationState this[string name] { get { throw new NotImplementedException(); } }
         public void Stop() { throw new NotImplementedException(); }
         public void Sample() { throw new NotImplementedException(); }
@@ -38,6 +40,7 @@ namespace UnityEngine
         public float weight { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public WrapMode wrapMode { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public float time { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
+        public AnimationClip clip { get { throw new NotImplementedException(); } }
     }
 
     // Modules/Animation/ScriptBindings/Motion.bindings.cs

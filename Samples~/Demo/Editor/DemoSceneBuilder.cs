@@ -45,19 +45,26 @@ namespace GPUAnimBaker.Samples.Demo
 
         /// <summary>
         /// For Unity -batchmode -executeMethod GPUAnimBaker.Samples.Demo.DemoSceneBuilder.BuildFromCommandLine:
-        /// builds everything, replacing the scene; exits with 1, after logging why, when it cannot.
+        /// builds everything, replacing the scene, and exits: 0 when the demo was built, 1 (after logging why)
+        /// when it was not. It exits itself, so the command needs no -quit and never waits on an open Editor.
         /// </summary>
         public static void BuildFromCommandLine()
         {
+            var code = 1;
             try
             {
                 Build(true);
+                code = 0;
             }
             catch (Exception e) when (e is BakeException || e is OperationCanceledException)
             {
                 Debug.LogError("GPU Anim Baker demo: " + (e is BakeException bake ? bake.OneLine : e.Message));
-                EditorApplication.Exit(1);
             }
+            catch (Exception e)
+            {
+                Debug.LogException(e);
+            }
+            if (Application.isBatchMode) EditorApplication.Exit(code);
         }
 
         [MenuItem(MenuPath, true)]
