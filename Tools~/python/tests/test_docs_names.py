@@ -138,6 +138,7 @@ UNITY_API = {
     "TexCoord2",        # a Vertex Compression channel in Player Settings
     "SRPDefaultUnlit",  # the LightMode URP gives a pass without one
     "Mesh", "Material", "Shader", "GameObject", "MonoBehaviour", "ScriptableObject", "MeshFilter", "MeshRenderer",
+    "SystemInfo",       # SystemInfo.maxTextureSize, checked on a device
 }
 
 # Members every MonoBehaviour / ScriptableObject has from Unity's base classes.
@@ -155,7 +156,7 @@ SOURCE_EXTENSIONS = {".cs", ".py", ".hlsl", ".cginc", ".shader", ".md", ".asmdef
 FILE_EXTENSIONS = {"cs", "py", "hlsl", "cginc", "shader", "md", "json", "asset", "mat", "prefab", "png",
                    "npy", "npz", "obj", "fbx", "exe", "dll", "asmdef", "meta", "txt", "html", "unity",
                    "toml", "sh", "git", "blend", "glb", "gltf", "xml", "spv", "glsl", "anim", "controller",
-                   "mask", "overridecontroller", "physicmaterial", "rendertexture", "jpg", "exr", "tga", "psd"}
+                   "mask", "overridecontroller", "physicmaterial", "rendertexture", "jpg", "exr", "tga", "psd", "log"}
 
 TOP_MENUS = ("Add Component", "Component", "Tools", "Assets", "GameObject", "Window", "Edit", "File", "Help")
 
