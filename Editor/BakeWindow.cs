@@ -1,25 +1,50 @@
 using System;
 using System.Collections.Generic;
+using System.Text;
 using UnityEditor;
 using UnityEngine;
 
 namespace GPUAnimBaker.Editor
 {
-    /// <summary>Tools > GPU Anim Baker > Bake Window: pick a model, choose clips and options, see the plan, bake, preview.</summary>
+    /// <summary>
+    /// Tools > GPU Anim Baker > Bake Window: pick a model, choose clips and options, see the plan, bake, preview.
+    /// In English or Simplified Chinese, like the material panel (<see cref="GPUAnimShaderGUI.LanguageField"/>):
+    /// every label comes from <see cref="GuiText"/> ("bake.*" keys).
+    /// </summary>
     sealed partial class BakeWindow : EditorWindow
     {
+        /// <summary>The product's name: the window's title and the title of its dialogs, in both languages.</summary>
+        const string Product = "GPU Anim Baker";
+
+        static readonly string[] PrecisionLabels = Array.ConvertAll((Precision[])Enum.GetValues(typeof(Precision)), p => p.ToName());
+
         [MenuItem("Tools/GPU Anim Baker/Bake Window")]
-        static void Open() => GetWindow<BakeWindow>(false, "GPU Anim Baker");
+        static void Open() => GetWindow<BakeWindow>(false, Product);
 
         void OnEnable()
         {
             shader = ShaderDefaults.Choose(shader);
+            Invalidate();
         }
+
+        // The cached file reads are dropped when the project changes (a bake, an import, a deleted asset)
+        // or the window gets focus (files changed outside Unity); the selection only changes what the
+        // batch and folder buttons offer.
+        void OnProjectChange()
+        {
+            Invalidate();
+            Repaint();
+        }
+
+        void OnFocus() => Invalidate();
+
+        void OnSelectionChange() => Repaint();
 
         void OnGUI()
         {
+            language = GPUAnimShaderGUI.LanguageField();
             scroll = EditorGUILayout.BeginScrollView(scroll);
-            var picked = (GameObject)EditorGUILayout.ObjectField("Model or prefab", source, typeof(GameObject), false);
+            var picked = (GameObject)EditorGUILayout.ObjectField(C("bake.model"), source, typeof(GameObject), false);
             if (picked != source || (source != null && model == null && readError == null))
             {
                 source = picked;
@@ -39,6 +64,7 @@ namespace GPUAnimBaker.Editor
         {
             model = null;
             readError = null;
+            Invalidate();
             if (source == null) return;
             try
             {
@@ -50,26 +76,35 @@ namespace GPUAnimBaker.Editor
             }
         }
 
+        /// <summary>Drops what the window read from files, so the next GUI event reads it again.</summary>
+        void Invalidate()
+        {
+            outputsKey = null;
+            outputs = null;
+            outputsError = null;
+            importScope = null;
+            modelPathRead = false;
+            modelPath = null;
+        }
+
         void DrawClips()
         {
-            EditorGUILayout.LabelField("Clips", EditorStyles.boldLabel);
+            EditorGUILayout.LabelField(T("bake.clips"), EditorStyles.boldLabel);
             var clips = model.Facts.Clips;
             if (!clips.Exists(c => c.Legacy))
             {
-                EditorGUILayout.HelpBox("This model has no Legacy clip, and the bake samples Legacy clips. Normalize its import " +
-                                        "settings (Animation Type: Legacy, Anim. Compression: Off); the import rules log each change.",
-                    MessageType.Warning);
-                var modelPath = ModelNormalizer.ModelPathOf(source);
-                if (modelPath != null && GUILayout.Button("Normalize import settings"))
+                EditorGUILayout.HelpBox(T("bake.noLegacy"), MessageType.Warning);
+                if (ModelPath() != null && GUILayout.Button(T("bake.normalize")))
                 {
-                    Run(() => ModelNormalizer.Normalize(modelPath));
+                    var path = ModelPath();
+                    Run(() => ModelNormalizer.Normalize(path));
                     Reload();
                     GUIUtility.ExitGUI();
                 }
             }
             foreach (var clip in clips)
             {
-                var label = string.Format("{0}  ({1:0.###} s, {2:0.#} fps){3}", clip.Name, clip.Length, clip.FrameRate, clip.Legacy ? "" : "  not Legacy");
+                var label = F(clip.Legacy ? "bake.clip" : "bake.clip.notLegacy", clip.Name, clip.Length, clip.FrameRate);
                 if (!clip.Legacy)
                 {
                     EditorGUILayout.LabelField(label);
@@ -78,27 +113,31 @@ namespace GPUAnimBaker.Editor
                 clip.Include = EditorGUILayout.ToggleLeft(label, clip.Include);
                 if (!clip.Include) continue;
                 EditorGUI.indentLevel++;
-                clip.Loop = EditorGUILayout.Toggle("Loop", clip.Loop);
-                clip.SampleRate = Mathf.Max(0f, EditorGUILayout.FloatField("Sample rate (0 = clip's)", clip.SampleRate));
+                clip.Loop = EditorGUILayout.Toggle(T("bake.loop"), clip.Loop);
+                clip.SampleRate = Mathf.Max(0f, EditorGUILayout.FloatField(C("bake.sampleRate"), clip.SampleRate));
                 EditorGUI.indentLevel--;
             }
         }
 
         void DrawOptions()
         {
-            EditorGUILayout.LabelField("Maps", EditorStyles.boldLabel);
-            precision = (Precision)EditorGUILayout.EnumPopup("Precision", precision);
-            layout = (Layout)EditorGUILayout.EnumPopup("Layout", layout);
-            maxWidth = EditorGUILayout.IntField("Max map width", maxWidth);
-            maxHeight = EditorGUILayout.IntField("Max map height", maxHeight);
+            EditorGUILayout.LabelField(T("bake.maps"), EditorStyles.boldLabel);
+            rootMotion = (RootMotion)Popup("bake.rootMotion", (int)rootMotion, GuiText.Options<RootMotion>("bake.rootMotion", language));
+            EditorGUILayout.LabelField(T(rootMotion == RootMotion.InPlace ? "bake.rootMotion.InPlace.note" : "bake.rootMotion.BakedIn.note"),
+                EditorStyles.wordWrappedMiniLabel);
+            precision = (Precision)Popup("bake.precision", (int)precision, PrecisionLabels);
+            layout = (Layout)Popup("bake.layout", (int)layout, GuiText.Options<Layout>("bake.layout", language));
+            maxWidth = EditorGUILayout.IntField(C("bake.maxWidth"), maxWidth);
+            maxHeight = EditorGUILayout.IntField(C("bake.maxHeight"), maxHeight);
             // Off: a vertex more than 100 times the clip's size from the rest is refused (FarVertices).
-            allowFarVertices = EditorGUILayout.Toggle("Allow far vertices", allowFarVertices);
+            allowFarVertices = EditorGUILayout.Toggle(C("bake.allowFarVertices"), allowFarVertices);
 
-            EditorGUILayout.LabelField("Mesh", EditorStyles.boldLabel);
-            copies = EditorGUILayout.IntSlider("Afterimage copies", copies, 1, IndexFormatRule.MaxCopies);
-            if (copies > 1) trailOffset = EditorGUILayout.Vector3Field("Largest _OffsetStep (bounds)", trailOffset);
-            allow32BitIndices = EditorGUILayout.Toggle("Allow 32-bit indices", allow32BitIndices);
-            EditorGUILayout.LabelField("Keep channels (positions come from the map; uv3 holds the vertex ids)", EditorStyles.wordWrappedMiniLabel);
+            EditorGUILayout.LabelField(T("bake.mesh"), EditorStyles.boldLabel);
+            copies = EditorGUILayout.IntSlider(C("bake.copies"), copies, 1, IndexFormatRule.MaxCopies);
+            if (copies > 1) trailOffset = EditorGUILayout.Vector3Field(C("bake.trailOffset"), trailOffset);
+            allow32BitIndices = EditorGUILayout.Toggle(C("bake.allow32BitIndices"), allow32BitIndices);
+            EditorGUILayout.LabelField(T("bake.keep"));
+            EditorGUILayout.LabelField(T("bake.keep.note"), EditorStyles.wordWrappedMiniLabel);
             EditorGUI.indentLevel++;
             foreach (var channel in MeshChannelNames.All)
             {
@@ -106,53 +145,96 @@ namespace GPUAnimBaker.Editor
                 keep = on ? keep | channel : keep & ~channel;
             }
             EditorGUI.indentLevel--;
-            if ((keep & MeshChannels.Normals) != 0)
-                EditorGUILayout.HelpBox("Normals are the first frame's and do not follow the animation; the unlit shaders do not read them.",
-                    MessageType.Info);
+            if ((keep & MeshChannels.Normals) != 0) EditorGUILayout.HelpBox(T("bake.normalsNote"), MessageType.Info);
 
-            EditorGUILayout.LabelField("Output", EditorStyles.boldLabel);
-            shader = (Shader)EditorGUILayout.ObjectField("Shader", shader, typeof(Shader), false);
-            validationExport = EditorGUILayout.Toggle("Validation export", validationExport);
+            EditorGUILayout.LabelField(T("bake.output"), EditorStyles.boldLabel);
+            shader = (Shader)EditorGUILayout.ObjectField(C("bake.shader"), shader, typeof(Shader), false);
+            keepReadable = EditorGUILayout.Toggle(C("bake.keepReadable"), keepReadable);
+            validationExport = EditorGUILayout.Toggle(C("bake.validationExport"), validationExport);
             if (validationExport)
             {
                 EditorGUILayout.BeginHorizontal();
-                exportRoot = EditorGUILayout.TextField("Bundle folder", ExportRoot);
-                if (GUILayout.Button("Browse", GUILayout.Width(60f)))
+                exportRoot = EditorGUILayout.TextField(C("bake.bundleFolder"), ExportRoot);
+                if (GUILayout.Button(T("bake.browse"), GUILayout.Width(60f)))
                 {
-                    var picked = EditorUtility.SaveFolderPanel("Folder for validation bundles (outside Assets)", ExportRoot, "");
+                    var picked = EditorUtility.SaveFolderPanel(T("bake.browseTitle"), ExportRoot, "");
                     if (!string.IsNullOrEmpty(picked)) exportRoot = picked;
                 }
                 EditorGUILayout.EndHorizontal();
             }
-            previewAfterBake = EditorGUILayout.Toggle("Preview after bake", previewAfterBake);
+            previewAfterBake = EditorGUILayout.Toggle(C("bake.preview"), previewAfterBake);
         }
 
         /// <summary>Shows the plan (or what is wrong); true when the request can be baked.</summary>
         bool DrawPlan(BakeRequest request)
         {
             if (model == null) return false;
-            EditorGUILayout.LabelField("Plan", EditorStyles.boldLabel);
+            EditorGUILayout.LabelField(T("bake.plan"), EditorStyles.boldLabel);
+            BakePlan plan;
             try
             {
-                var plan = request.Plan();
-                EditorGUILayout.HelpBox(BakePlanSummary.Describe(request, plan, ModelBaker.CheckOutputs(model.Facts, plan)).TrimEnd(), MessageType.None);
-                return true;
+                plan = request.Plan();
             }
             catch (BakeException e)
             {
                 EditorGUILayout.HelpBox(e.OneLine, MessageType.Error);
                 return false;
             }
+            var ownership = CheckOutputs(plan);
+            if (ownership == null)
+            {
+                EditorGUILayout.HelpBox(outputsError, MessageType.Error);
+                return false;
+            }
+            EditorGUILayout.HelpBox(BakePlanSummary.Describe(request, plan, ownership).TrimEnd(), MessageType.None);
+            return true;
         }
+
+        /// <summary>
+        /// <see cref="ModelBaker.CheckOutputs"/> (it loads the data asset and probes every output path),
+        /// read again only when the model or the plan's files change, or after <see cref="Invalidate"/>;
+        /// null when it refused (the reason in <see cref="outputsError"/>).
+        /// </summary>
+        OwnershipPlan CheckOutputs(BakePlan plan)
+        {
+            var key = new StringBuilder(model.Facts.AssetPath).Append('\n').Append(model.Facts.AssetGuid).Append('\n').Append(plan.ModelName);
+            foreach (var output in plan.Outputs) key.Append('\n').Append((int)output.Kind).Append(' ').Append(output.Path);
+            var text = key.ToString();
+            if (text == outputsKey) return outputs;
+            outputsKey = text;
+            outputs = null;
+            outputsError = null;
+            try
+            {
+                outputs = ModelBaker.CheckOutputs(model.Facts, plan);
+            }
+            catch (BakeException e)
+            {
+                outputsError = e.OneLine;
+            }
+            return outputs;
+        }
+
+        /// <summary>The model file to normalize (<see cref="ModelNormalizer.ModelPathOf"/>), looked up once per model and project change.</summary>
+        string ModelPath()
+        {
+            if (modelPathRead) return modelPath;
+            modelPath = ModelNormalizer.ModelPathOf(source);
+            modelPathRead = true;
+            return modelPath;
+        }
+
+        /// <summary>The import rules' scope (ProjectSettings/GPUAnimBakerSettings.json), read once per project change.</summary>
+        ImportScope ImportRules() => importScope ?? (importScope = ImportRuleSettings.Load());
 
         void DrawActions(BakeRequest request, bool planned)
         {
             EditorGUI.BeginDisabledGroup(!planned);
-            if (GUILayout.Button("Bake")) Bake(request);
+            if (GUILayout.Button(T("bake.bake"))) Bake(request);
             EditorGUI.EndDisabledGroup();
             var selected = SelectedModels();
             EditorGUI.BeginDisabledGroup(selected.Count == 0);
-            if (GUILayout.Button($"Bake {selected.Count} selected model(s), every Legacy clip")) BakeBatch(request, selected);
+            if (GUILayout.Button(F("bake.bakeSelected", selected.Count))) BakeBatch(request, selected);
             EditorGUI.EndDisabledGroup();
         }
 
@@ -166,10 +248,11 @@ namespace GPUAnimBaker.Editor
                 ExportFolder = validationExport ? System.IO.Path.Combine(ExportRoot, OutputNames.ModelName(model.Facts.AssetPath)) : null
             };
             BakeOutcome outcome = null;
-            Run(() => outcome = ModelBaker.Bake(job, (info, done) => EditorUtility.DisplayCancelableProgressBar("GPU Anim Baker", info, done)));
+            Run(() => outcome = ModelBaker.Bake(job, (info, done) => EditorUtility.DisplayCancelableProgressBar(Product, info, done)));
             if (outcome != null)
             {
-                Debug.Log($"GPU Anim Baker: baked {model.Facts.AssetPath}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
+                var notes = string.Join("\n", outcome.Notes.ToArray());
+                Debug.Log($"GPU Anim Baker: baked {model.Facts.AssetPath}\n{outcome.Summary}{notes}", outcome.Prefab);
                 if (previewAfterBake) SidePreview.Open(source, outcome.Prefab, outcome.Data);
             }
             GUIUtility.ExitGUI();
@@ -178,30 +261,33 @@ namespace GPUAnimBaker.Editor
         void BakeBatch(BakeRequest request, List<string> paths)
         {
             var failures = BatchBaker.BakeAll(paths, request.Maps, request.Mesh, 0f, shader, validationExport ? ExportRoot : null, false);
-            EditorUtility.DisplayDialog("GPU Anim Baker",
-                failures.Count == 0 ? $"Baked {paths.Count} model(s)." : string.Join("\n", failures.ToArray()), "OK");
+            EditorUtility.DisplayDialog(Product,
+                failures.Count == 0 ? F("bake.baked", paths.Count) : string.Join("\n", failures.ToArray()), T("bake.ok"));
             GUIUtility.ExitGUI();
         }
 
         void DrawImportRules()
         {
-            showImportRules = EditorGUILayout.Foldout(showImportRules, "Import rules (" + ImportRuleSettings.Path + ")");
+            showImportRules = EditorGUILayout.Foldout(showImportRules, C("bake.importRules"));
             if (!showImportRules) return;
-            var scope = ImportRuleSettings.Load();
-            EditorGUILayout.LabelField("Models in these folders, and models marked by Normalize, are kept Legacy with no compression.",
-                EditorStyles.wordWrappedMiniLabel);
+            var scope = ImportRules();
+            EditorGUILayout.LabelField(F("bake.importRules.note", ImportRuleSettings.Path), EditorStyles.wordWrappedMiniLabel);
             foreach (var folder in scope.Folders.ToArray())
             {
                 EditorGUILayout.BeginHorizontal();
                 EditorGUILayout.LabelField(folder);
-                if (GUILayout.Button("Remove", GUILayout.Width(70f)) && scope.RemoveFolder(folder)) ImportRuleSettings.Save(scope);
+                if (GUILayout.Button(T("bake.remove"), GUILayout.Width(70f)) && scope.RemoveFolder(folder)) ImportRuleSettings.Save(scope);
                 EditorGUILayout.EndHorizontal();
             }
             var selected = Selection.activeObject != null ? AssetDatabase.GetAssetPath(Selection.activeObject) : "";
             EditorGUI.BeginDisabledGroup(!AssetDatabase.IsValidFolder(selected));
-            if (GUILayout.Button("Add selected folder")) Run(() => ModelNormalizer.AddFolder(selected));
+            if (GUILayout.Button(T("bake.addFolder")))
+            {
+                Run(() => ModelNormalizer.AddFolder(selected));
+                importScope = null;
+            }
             EditorGUI.EndDisabledGroup();
-            EditorGUILayout.LabelField($"{scope.MarkedModels.Count} model(s) marked");
+            EditorGUILayout.LabelField(F("bake.marked", scope.MarkedModels.Count));
         }
 
         static List<string> SelectedModels()
@@ -212,8 +298,19 @@ namespace GPUAnimBaker.Editor
             return paths;
         }
 
+        string T(string key) => GuiText.Get(key, language);
+
+        /// <summary>A label and its tooltip (key "K.tip", when the table has one).</summary>
+        GUIContent C(string key) => new GUIContent(GuiText.Get(key, language), GuiText.Tip(key, language));
+
+        string F(string key, params object[] args) => GuiText.Format(key, language, args);
+
+        /// <summary>A popup labelled by <paramref name="key"/> (with its tooltip) over <paramref name="options"/>.</summary>
+        int Popup(string key, int index, string[] options) =>
+            EditorGUILayout.Popup(C(key), index, Array.ConvertAll(options, o => new GUIContent(o)));
+
         /// <summary>Runs an action, showing a bad-input message or a cancel in a dialog.</summary>
-        static void Run(Action action)
+        void Run(Action action)
         {
             try
             {
@@ -221,11 +318,11 @@ namespace GPUAnimBaker.Editor
             }
             catch (BakeException e)
             {
-                EditorUtility.DisplayDialog("GPU Anim Baker", e.OneLine, "OK");
+                EditorUtility.DisplayDialog(Product, e.OneLine, T("bake.ok"));
             }
             catch (OperationCanceledException e)
             {
-                EditorUtility.DisplayDialog("GPU Anim Baker", e.Message, "OK");
+                EditorUtility.DisplayDialog(Product, e.Message, T("bake.ok"));
             }
             finally
             {

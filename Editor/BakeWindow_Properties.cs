@@ -6,6 +6,7 @@ namespace GPUAnimBaker.Editor
     {
         [SerializeField] GameObject source;
         [SerializeField] Shader shader;
+        [SerializeField] RootMotion rootMotion = RootMotion.InPlace;
         [SerializeField] Precision precision = Precision.Rgb24;
         [SerializeField] Layout layout = Layout.PerClip;
         [SerializeField] int maxWidth = LayoutPlan.DefaultMaxWidth;
@@ -15,6 +16,7 @@ namespace GPUAnimBaker.Editor
         [SerializeField] Vector3 trailOffset;
         [SerializeField] MeshChannels keep = MeshChannelNames.Default;
         [SerializeField] bool allow32BitIndices = true;
+        [SerializeField] bool keepReadable;
         [SerializeField] bool validationExport;
         [SerializeField] string exportRoot = "";
         [SerializeField] bool previewAfterBake = true;
@@ -24,11 +26,21 @@ namespace GPUAnimBaker.Editor
         string readError;
         Vector2 scroll;
         bool showImportRules;
+        GuiLanguage language;
+
+        // What OnGUI shows that comes from files, kept across GUI events (see BakeWindow.Invalidate).
+        string outputsKey;          // the model and plan files `outputs` was checked for; null: check again
+        OwnershipPlan outputs;      // null when the check refused: outputsError says why
+        string outputsError;
+        ImportScope importScope;    // null: read ProjectSettings/GPUAnimBakerSettings.json again
+        string modelPath;           // the model file Normalize marks, once modelPathRead
+        bool modelPathRead;
 
         /// <summary>The request the window's options describe.</summary>
         BakeRequest Request()
         {
             var request = new BakeRequest { Model = model != null ? model.Facts : new ModelFacts() };
+            request.Maps.RootMotion = rootMotion;
             request.Maps.Precision = precision;
             request.Maps.Layout = layout;
             request.Maps.MaxWidth = maxWidth;
@@ -37,6 +49,7 @@ namespace GPUAnimBaker.Editor
             request.Mesh.Copies = copies;
             request.Mesh.Keep = keep;
             request.Mesh.Allow32BitIndices = allow32BitIndices;
+            request.Mesh.KeepReadable = keepReadable;
             request.Mesh.TrailOffsetX = trailOffset.x;
             request.Mesh.TrailOffsetY = trailOffset.y;
             request.Mesh.TrailOffsetZ = trailOffset.z;

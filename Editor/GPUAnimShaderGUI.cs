@@ -23,15 +23,31 @@ namespace GPUAnimBaker.Editor
 
         string T(string key) => GuiText.Get(key, language);
 
+        /// <summary>
+        /// The language of the package's panels (this one and the bake window): the Language popup's
+        /// choice, shared through EditorPrefs, or with Auto the Editor's language as Unity decides it:
+        /// its Preferences choice ("Editor.kEditorLocale"), which Unity defaults to the system's language.
+        /// </summary>
+        internal static GuiLanguage CurrentLanguage() =>
+            GuiText.Resolve(EditorPrefs.GetString(LanguageKey, "Auto"), EditorPrefs.GetString("Editor.kEditorLocale", ""),
+                Application.systemLanguage.ToString());
+
+        /// <summary>Draws the Language popup; returns the language to show, the new one when it changed.</summary>
+        internal static GuiLanguage LanguageField()
+        {
+            var choice = EditorPrefs.GetString(LanguageKey, "Auto");
+            var language = CurrentLanguage();
+            var chosen = EditorGUILayout.Popup(GuiText.Get("language", language), Math.Max(0, Array.IndexOf(LanguageChoices, choice)), LanguageLabels);
+            if (LanguageChoices[chosen] == choice) return language;
+            EditorPrefs.SetString(LanguageKey, LanguageChoices[chosen]);
+            return CurrentLanguage();
+        }
+
         public override void OnGUI(MaterialEditor materialEditor, MaterialProperty[] properties)
         {
             var materials = materialEditor.targets.OfType<Material>().ToArray();
             if (materials.Length == 0) return;
-            var choice = EditorPrefs.GetString(LanguageKey, "Auto");
-            language = GuiText.Resolve(choice, EditorPrefs.GetString("Editor.kEditorLocale", "English"));
-
-            var chosen = EditorGUILayout.Popup(T("language"), Math.Max(0, Array.IndexOf(LanguageChoices, choice)), LanguageLabels);
-            if (LanguageChoices[chosen] != choice) EditorPrefs.SetString(LanguageKey, LanguageChoices[chosen]);
+            language = LanguageField();
 
             if (defaultInspector)
             {

@@ -12,6 +12,7 @@ namespace GPUAnimBaker
         public const string Usage =
             "Unity -batchmode -projectPath PROJECT -executeMethod GPUAnimBaker.Editor.GPUAnimCommandLine.Bake\n" +
             "  -gpuanim-model Assets/Path/Model.fbx    a model or prefab to bake; repeat for several\n" +
+            "  -gpuanim-root-motion in-place|baked-in  in-place: root motion and root scale removed, move the instances yourself (default in-place)\n" +
             "  -gpuanim-precision rgb24|rgb24-axis|rgb24x2|half   (default rgb24)\n" +
             "  -gpuanim-layout per-clip|atlas          (default per-clip)\n" +
             "  -gpuanim-max-width N                    (default 2048)\n" +
@@ -21,6 +22,7 @@ namespace GPUAnimBaker
             "  -gpuanim-keep normals,uv,...|none       mesh channels to keep (default uv)\n" +
             "  -gpuanim-sample-rate FPS                sample-rate override for every clip (default: each clip's rate)\n" +
             "  -gpuanim-16bit-only                     refuse meshes that need 32-bit indices\n" +
+            "  -gpuanim-keep-readable                  keep the maps and the mesh readable from scripts (Read/Write) in players\n" +
             "  -gpuanim-allow-far-vertices             bake vertices the far-vertex rule refuses (Documentation~/bundle-format.md)\n" +
             "  -gpuanim-shader NAME                    shader of the baked materials (default: GPUAnimBaker/Unlit, or GPUAnimBaker/URP/Unlit under URP)\n" +
             "  -gpuanim-normalize                      mark the models for the import rules and re-import them first\n" +
@@ -28,6 +30,9 @@ namespace GPUAnimBaker
             "Every clip of each model is baked; a clip loops when its wrap mode or loop time says so.";
 
         const string Prefix = "-gpuanim-";
+
+        /// <summary>The command line's names of <see cref="RootMotion"/>, in its order.</summary>
+        static readonly string[] RootMotionNames = { "in-place", "baked-in" };
         const string Subject = "command line";
 
         public readonly List<string> Models = new List<string>();
@@ -36,7 +41,6 @@ namespace GPUAnimBaker
         public float SampleRate;
         public bool Normalize;
 
-        /// <summary>Shader of the baked materials, by name.</summary>
         /// <summary>Shader of the baked materials; empty: the project's pipeline default.</summary>
         public string ShaderName = "";
 
@@ -56,6 +60,7 @@ namespace GPUAnimBaker
                     case "-gpuanim-normalize": options.Normalize = true; continue;
                     case "-gpuanim-16bit-only": options.Mesh.Allow32BitIndices = false; continue;
                     case "-gpuanim-allow-far-vertices": options.Maps.AllowFarVertices = true; continue;
+                    case "-gpuanim-keep-readable": options.Mesh.KeepReadable = true; continue;
                 }
                 if (i + 1 >= args.Count || args[i + 1].StartsWith(Prefix))
                     throw new BakeException(Subject, $"{name} needs a value\n{Usage}");
@@ -64,6 +69,12 @@ namespace GPUAnimBaker
                 {
                     case "-gpuanim-model":
                         options.Models.Add(value);
+                        break;
+                    case "-gpuanim-root-motion":
+                        var motion = System.Array.IndexOf(RootMotionNames, value);
+                        if (motion < 0)
+                            throw new BakeException(Subject, $"unknown root motion '{value}'; use one of {string.Join(" | ", RootMotionNames)}");
+                        options.Maps.RootMotion = (RootMotion)motion;
                         break;
                     case "-gpuanim-precision":
                         if (!PrecisionNames.TryParse(value, out options.Maps.Precision))

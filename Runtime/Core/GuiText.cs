@@ -11,8 +11,9 @@ namespace GPUAnimBaker
     }
 
     /// <summary>
-    /// The labels of the material panel in English and Simplified Chinese (the seed's panel),
-    /// and which language to show.
+    /// The labels of the package's editor panels in English and Simplified Chinese: the material
+    /// panel (the seed's panel; keys without a prefix) and the bake window (keys "bake.*"; a key
+    /// "K.tip" is the tooltip of control K). Also which language to show.
     /// </summary>
     public static class GuiText
     {
@@ -61,13 +62,109 @@ namespace GPUAnimBaker
             { "customInspector", new[] { "Switch to GPU Anim Panel", "切到GPU动画面板" } },
             { "noCopies", new[] { "The baked mesh holds no afterimage copies: rebake it with copies for this display mode.", "烘焙网格没有残影副本:请设置残影数量后重新烘焙。" } },
             { "repairKeywords", new[] { "Repair Keywords (one per group)", "修正Keywords(每组一个)" } },
+
+            // The bake window (Editor/BakeWindow.cs). Unity's own names (Animation Type, Legacy, Read/Write,
+            // Project window) stay English in both languages, as the Chinese manual keeps them.
+            { "bake.model", new[] { "Model or prefab", "模型或预制体" } },
+            { "bake.model.tip", new[] { "A model (FBX, ...) or a prefab with a SkinnedMeshRenderer, in Assets/: pick it in the Project window.",
+                "Assets/ 下带 SkinnedMeshRenderer 的模型（FBX 等）或预制体：在 Project 窗口中选取。" } },
+            { "bake.clips", new[] { "Clips", "动画片段" } },
+            { "bake.noLegacy", new[] { "This model has no Legacy clip, and the bake samples Legacy clips. Normalize its import settings " +
+                                       "(Animation Type: Legacy, Anim. Compression: Off); the import rules log each change.",
+                "这个模型没有 Legacy 动画片段，而烘焙只采样 Legacy 片段。请规范化它的导入设置" +
+                "（Animation Type: Legacy，Anim. Compression: Off）；导入规则会在 Console 中记录每一处修改。" } },
+            { "bake.normalize", new[] { "Normalize import settings", "规范化导入设置" } },
+            { "bake.clip", new[] { "{0}  ({1:0.###} s, {2:0.#} fps)", "{0}  （{1:0.###} 秒，{2:0.#} fps）" } },
+            { "bake.clip.notLegacy", new[] { "{0}  ({1:0.###} s, {2:0.#} fps)  not Legacy", "{0}  （{1:0.###} 秒，{2:0.#} fps）  不是 Legacy" } },
+            { "bake.loop", new[] { "Loop", "循环" } },
+            { "bake.sampleRate", new[] { "Sample rate", "采样率" } },
+            { "bake.sampleRate.tip", new[] { "Frames a second to sample the clip at; 0 uses the clip's frame rate. Frames = ClosestPowerOfTwo(floor(rate x length)).",
+                "每秒采样的帧数；0 表示使用片段自身的帧率。帧数 = ClosestPowerOfTwo(floor(采样率 x 时长))。" } },
+            { "bake.maps", new[] { "Maps", "动画缓存图" } },
+            { "bake.rootMotion", new[] { "Root motion", "根运动" } },
+            { "bake.rootMotion.tip", new[] { "What the bake does with the root's own animation (root motion, root scale).",
+                "烘焙如何处理根节点自身的动画（根运动、根缩放）。" } },
+            { "bake.rootMotion.InPlace", new[] { "In place", "原地" } },
+            { "bake.rootMotion.BakedIn", new[] { "Baked in", "烘焙进顶点" } },
+            { "bake.rootMotion.InPlace.note", new[] { "In place: root motion and root scale are removed; move the instances yourself.",
+                "原地：去掉根运动和根缩放；实例的移动由你自己控制。" } },
+            { "bake.rootMotion.BakedIn.note", new[] { "Baked in: root motion and root scale are in the vertices; the bounds hold the whole path.",
+                "烘焙进顶点：根运动和根缩放烘焙进顶点；包围盒覆盖整条路径。" } },
+            { "bake.precision", new[] { "Precision", "精度" } },
+            { "bake.precision.tip", new[] { "rgb24: RGB24, one scale for all axes. rgb24-axis: one scale per axis. rgb24x2: 16 bits per axis in two RGB24 maps. half: RGBAHalf.",
+                "rgb24：RGB24，所有轴共用一个缩放。rgb24-axis：每个轴单独缩放。rgb24x2：两张 RGB24 动画缓存图，每轴 16 位。half：RGBAHalf。" } },
+            { "bake.layout", new[] { "Layout", "布局" } },
+            { "bake.layout.tip", new[] { "Per clip: one map set per clip. Atlas: every clip of the model in one map set.",
+                "逐片段：每个动画片段一个贴图组。图集：模型的所有动画片段放在一个贴图组中。" } },
+            { "bake.layout.PerClip", new[] { "Per clip", "逐片段" } },
+            { "bake.layout.Atlas", new[] { "Atlas", "图集" } },
+            { "bake.maxWidth", new[] { "Max map width", "最大贴图宽度" } },
+            { "bake.maxHeight", new[] { "Max map height", "最大贴图高度" } },
+            { "bake.maxHeight.tip", new[] { "The tallest a map may be: an atlas continues in another map set beyond it; a clip taller on its own is refused.",
+                "贴图的最大高度：图集超过时延续到另一个贴图组；单个动画片段就超过时会被拒绝。" } },
+            { "bake.allowFarVertices", new[] { "Allow far vertices", "允许离群顶点" } },
+            { "bake.allowFarVertices.tip", new[] { "Off: a vertex more than 100 times the clip's size from the rest is refused, naming it: it would stretch the bounds and the precision of every other vertex.",
+                "关闭时：离其余顶点超过动画片段尺寸 100 倍的顶点会被拒绝并指出：它会撑大包围盒，拖低其他所有顶点的精度。" } },
+            { "bake.mesh", new[] { "Mesh", "网格" } },
+            { "bake.copies", new[] { "Afterimage copies", "残影副本数" } },
+            { "bake.copies.tip", new[] { "Copies of the mesh: 1 is the live pose alone, more make an afterimage trail.",
+                "网格的副本数：1 只有当前姿态，更多副本组成残影。" } },
+            { "bake.trailOffset", new[] { "Trail offset", "残影位移" } },
+            { "bake.trailOffset.tip", new[] { "For the bounds only: the largest _OffsetStep the material will use, sign included (copy k grows the bounds by k times it).",
+                "只用于计算包围盒：材质会用到的最大 _OffsetStep，连同正负号（副本 k 会让包围盒扩大 k 倍）。" } },
+            { "bake.allow32BitIndices", new[] { "Allow 32-bit indices", "允许 32 位索引" } },
+            { "bake.allow32BitIndices.tip", new[] { "Off: a mesh that needs 32-bit indices (more than 65535 vertices x copies) is refused; some old mobile GPUs lack them.",
+                "关闭时：需要 32 位索引（顶点数 x 副本数超过 65535）的网格会被拒绝；部分老旧移动 GPU 不支持 32 位索引。" } },
+            { "bake.keepReadable", new[] { "Keep readable", "保持可读" } },
+            { "bake.keepReadable.tip", new[] { "Keep the maps and the baked mesh readable from scripts (Read/Write) in players, for CPU access. Off: a readable texture or mesh keeps a second copy in CPU memory.",
+                "让动画缓存图和烘焙网格在 Player 中保持可被脚本读取（Read/Write），供 CPU 访问。默认关闭：可读的贴图或网格会在 CPU 内存中多保留一份。" } },
+            { "bake.keep", new[] { "Keep channels", "保留通道" } },
+            { "bake.keep.note", new[] { "Positions come from the map; uv3 holds the vertex ids.", "顶点位置来自动画缓存图；uv3 存放顶点序号。" } },
+            { "bake.normalsNote", new[] { "Normals are the first frame's and do not follow the animation; the unlit shaders do not read them.",
+                "法线是第一帧的，不跟随动画；unlit Shader 也不读取法线。" } },
+            { "bake.output", new[] { "Output", "输出" } },
+            { "bake.shader", new[] { "Shader", "Shader" } },
+            { "bake.shader.tip", new[] { "Shader of the baked materials; by default the project's pipeline picks it: GPUAnimBaker/Unlit, or GPUAnimBaker/URP/Unlit when a render pipeline asset is set.",
+                "烘焙材质使用的 Shader；默认按项目的渲染管线选择：GPUAnimBaker/Unlit，设置了渲染管线资源时为 GPUAnimBaker/URP/Unlit。" } },
+            { "bake.validationExport", new[] { "Validation export", "验证导出" } },
+            { "bake.validationExport.tip", new[] { "Also write the bundle gpuanim-check reads, outside Assets/.",
+                "同时把 gpuanim-check 读取的数据包写到 Assets/ 之外。" } },
+            { "bake.bundleFolder", new[] { "Bundle folder", "数据包文件夹" } },
+            { "bake.bundleFolder.tip", new[] { "Outside Assets/: each model's bundle is a folder in it.", "位于 Assets/ 之外：每个模型的数据包是其中的一个文件夹。" } },
+            { "bake.browse", new[] { "Browse", "浏览" } },
+            { "bake.browseTitle", new[] { "Folder for validation bundles (outside Assets)", "验证数据包的文件夹（Assets 之外）" } },
+            { "bake.preview", new[] { "Preview after bake", "烘焙后预览" } },
+            { "bake.preview.tip", new[] { "Open a new untitled scene (after offering to save the open one) with the source on the left and the baked prefab on the right.",
+                "新建一个未命名场景（先提示保存当前场景），左边是源模型，右边是烘焙出的预制体。" } },
+            { "bake.plan", new[] { "Plan", "烘焙计划" } },
+            { "bake.bake", new[] { "Bake", "烘焙" } },
+            { "bake.bakeSelected", new[] { "Bake {0} selected model(s), every Legacy clip", "烘焙选中的 {0} 个模型（全部 Legacy 动画片段）" } },
+            { "bake.baked", new[] { "Baked {0} model(s).", "已烘焙 {0} 个模型。" } },
+            { "bake.ok", new[] { "OK", "确定" } },
+            { "bake.importRules", new[] { "Import rules", "导入规则" } },
+            { "bake.importRules.note", new[] { "Models in these folders, and models marked by Normalize, are kept Legacy with no compression. The list is kept in {0} (commit it).",
+                "这些文件夹中的模型，以及被“规范化”标记过的模型，会保持 Legacy 且不压缩。列表保存在 {0} 中（请提交它）。" } },
+            { "bake.remove", new[] { "Remove", "移除" } },
+            { "bake.addFolder", new[] { "Add selected folder", "添加选中的文件夹" } },
+            { "bake.marked", new[] { "{0} model(s) marked", "已标记 {0} 个模型" } },
         };
 
         public static IEnumerable<string> Keys => Table.Keys;
 
+        /// <summary>Whether the table has a label for <paramref name="key"/>.</summary>
+        public static bool Has(string key) => key != null && Table.ContainsKey(key);
+
         /// <summary>The label for <paramref name="key"/>; the key itself when unknown, so a missing label shows.</summary>
         public static string Get(string key, GuiLanguage language) =>
             Table.TryGetValue(key, out var texts) ? texts[(int)language] : key;
+
+        /// <summary>The tooltip of control <paramref name="key"/> (key "K.tip"); "" when it has none.</summary>
+        public static string Tip(string key, GuiLanguage language) =>
+            Table.TryGetValue(key + ".tip", out var texts) ? texts[(int)language] : "";
+
+        /// <summary>The label for <paramref name="key"/> with its {0}, {1}, ... filled in (invariant culture: "1.5 s").</summary>
+        public static string Format(string key, GuiLanguage language, params object[] args) =>
+            string.Format(System.Globalization.CultureInfo.InvariantCulture, Get(key, language), args);
 
         /// <summary>Labels of an enum's values, for a popup: key "prefix.Value".</summary>
         public static string[] Options<T>(string prefix, GuiLanguage language) where T : struct
@@ -79,17 +176,37 @@ namespace GPUAnimBaker
         }
 
         /// <summary>
+        /// The Editor's language as Unity decides it: the SystemLanguage name in the EditorPrefs key
+        /// "Editor.kEditorLocale" when it is set, otherwise the system's language (Unity's Preferences
+        /// default that key to <c>LocalizationDatabase.GetDefaultEditorLanguage()</c>, in 2019.4 and 6).
+        /// Chinese for Chinese, ChineseSimplified and ChineseTraditional; English for anything else.
+        /// </summary>
+        public static GuiLanguage LanguageFor(string editorLocalePref, string systemLanguage)
+        {
+            var locale = string.IsNullOrEmpty(editorLocalePref) ? systemLanguage : editorLocalePref;
+            return IsChinese(locale) ? GuiLanguage.ChineseSimplified : GuiLanguage.English;
+        }
+
+        /// <summary>
         /// The language to show: the artist's choice ("English", "ChineseSimplified"), or with "Auto" or
-        /// nothing the Editor's language (the SystemLanguage name Unity stores in the EditorPrefs key
-        /// "Editor.kEditorLocale"): Chinese for any Chinese locale, English otherwise.
+        /// nothing the Editor's language (<see cref="LanguageFor"/>).
+        /// </summary>
+        public static GuiLanguage Resolve(string choice, string editorLocalePref, string systemLanguage) =>
+            Resolve(choice, LanguageFor(editorLocalePref, systemLanguage) == GuiLanguage.ChineseSimplified ? "ChineseSimplified" : "English");
+
+        /// <summary>
+        /// The language to show: the artist's choice ("English", "ChineseSimplified"), or with "Auto" or
+        /// nothing the Editor's language given as a SystemLanguage name: Chinese for any Chinese locale,
+        /// English otherwise.
         /// </summary>
         public static GuiLanguage Resolve(string choice, string editorLocale)
         {
             if (choice == "English") return GuiLanguage.English;
             if (choice == "ChineseSimplified") return GuiLanguage.ChineseSimplified;
-            return editorLocale != null && editorLocale.StartsWith("Chinese", StringComparison.Ordinal)
-                ? GuiLanguage.ChineseSimplified
-                : GuiLanguage.English;
+            return IsChinese(editorLocale) ? GuiLanguage.ChineseSimplified : GuiLanguage.English;
         }
+
+        static bool IsChinese(string language) =>
+            language == "Chinese" || language == "ChineseSimplified" || language == "ChineseTraditional";
     }
 }

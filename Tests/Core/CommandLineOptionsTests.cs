@@ -28,6 +28,29 @@ namespace GPUAnimBaker.Tests
             Assert.IsTrue(options.Normalize);
             Assert.AreEqual("/tmp/bundles", options.ExportFolder);
             Assert.AreEqual(ShaderNames.UrpUnlit, options.ShaderName);
+            Assert.AreEqual(RootMotion.InPlace, options.Maps.RootMotion);
+            Assert.IsFalse(options.Mesh.KeepReadable);
+        }
+
+        [Test]
+        public void Parse_RootMotionAndKeepReadable()
+        {
+            var options = CommandLineOptions.Parse(new[]
+            {
+                "-gpuanim-model", "Assets/Fox.fbx", "-gpuanim-root-motion", "baked-in", "-gpuanim-keep-readable", "-gpuanim-copies", "2"
+            });
+            Assert.AreEqual(RootMotion.BakedIn, options.Maps.RootMotion);
+            Assert.IsTrue(options.Mesh.KeepReadable);
+            Assert.AreEqual(2, options.Mesh.Copies, "a flag takes no value: the next option is read");
+            Assert.AreEqual(RootMotion.InPlace,
+                CommandLineOptions.Parse(new[] { "-gpuanim-root-motion", "in-place", "-gpuanim-model", "A.fbx" }).Maps.RootMotion);
+        }
+
+        [Test]
+        public void Usage_NamesEveryOption()
+        {
+            foreach (var option in new[] { "-gpuanim-root-motion in-place|baked-in", "-gpuanim-keep-readable" })
+                StringAssert.Contains(option, CommandLineOptions.Usage);
         }
 
         [Test]
@@ -40,6 +63,8 @@ namespace GPUAnimBaker.Tests
             Assert.AreEqual(MeshChannelNames.Default, options.Mesh.Keep);
             Assert.IsNull(options.ExportFolder);
             Assert.AreEqual("", options.ShaderName, "the pipeline decides");
+            Assert.AreEqual(RootMotion.InPlace, options.Maps.RootMotion, "a crowd moves its instances itself");
+            Assert.IsFalse(options.Mesh.KeepReadable, "no second copy in CPU memory");
         }
 
         [TestCase(new[] { "-batchmode" }, "no model to bake")]
@@ -51,6 +76,9 @@ namespace GPUAnimBaker.Tests
         [TestCase(new[] { "-gpuanim-model", "A.fbx", "-gpuanim-trail-offset", "1,2" }, "X,Y,Z")]
         [TestCase(new[] { "-gpuanim-model", "A.fbx", "-gpuanim-sample-rate", "0" }, "greater than 0")]
         [TestCase(new[] { "-gpuanim-model", "A.fbx", "-gpuanim-colour", "red" }, "unknown option -gpuanim-colour")]
+        [TestCase(new[] { "-gpuanim-model", "A.fbx", "-gpuanim-root-motion", "none" }, "unknown root motion 'none'; use one of in-place | baked-in")]
+        [TestCase(new[] { "-gpuanim-model", "A.fbx", "-gpuanim-root-motion" }, "-gpuanim-root-motion needs a value")]
+        [TestCase(new[] { "-gpuanim-model", "A.fbx", "-gpuanim-root-motion", "InPlace" }, "unknown root motion")]
         public void Parse_BadArguments_SayWhatIsWrong(string[] args, string words)
         {
             var e = Assert.Throws<BakeException>(() => CommandLineOptions.Parse(args));
