@@ -33,10 +33,10 @@ namespace GPUAnimBaker.Editor
                     case OutputKind.Map:
                         var map = layout.Maps[output.Index];
                         textures[output.Index][output.File] =
-                            Store(MapTextures.Create(map, layout, output.File, result.Maps[output.Index][output.File]), output.Path, action);
+                            Store(MapTextures.Create(map, layout, output.File, result.Maps[output.Index][output.File], job.Request.Mesh.KeepReadable), output.Path, action);
                         break;
                     case OutputKind.Mesh:
-                        mesh = Store(MeshAssets.Create(baked, name), output.Path, action);
+                        mesh = Store(MeshAssets.Create(baked, name, job.Request.Mesh.KeepReadable), output.Path, action);
                         break;
                     case OutputKind.Material:
                         if (action == OutputAction.Update)

@@ -34,6 +34,7 @@ namespace GPUAnimBaker.Editor
             if (job.ExportFolder != null && !OutputNames.IsOutsideAssets(ProjectRoot, job.ExportFolder))
                 throw new BakeException(job.ExportFolder, "the validation export goes outside Assets/ (Unity would import it); choose another folder");
 
+            MapTextures.RequireSupported(facts.AssetPath, request.Maps.Precision, job.ExportFolder != null);
             var sampled = ModelSampler.Sample(job.Source, plan, request.Maps, progress);
             var result = Baker.Bake(sampled.Input);
             var baked = MeshBuilder.Build(facts.AssetPath, sampled.Parts, sampled.Input.Clips[0].Frames[0], result.Bounds, request.Mesh);

@@ -42,6 +42,7 @@ namespace GPUAnimBaker
                             (layout.GpuTextureBytes != layout.TextureBytes
                                 ? $"; on the GPU maps {Bytes(layout.GpuTextureBytes)} (most GPUs store RGB24 as 4 bytes a texel)"
                                 : ""));
+            text.AppendLine(Readability.Describe(mesh.KeepReadable, layout.VertexCount, mesh.Copies));
             text.AppendLine("Files:");
             foreach (var output in plan.Outputs)
             {

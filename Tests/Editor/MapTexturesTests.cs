@@ -30,6 +30,17 @@ namespace GPUAnimBaker.Editor.Tests
         }
 
         [Test]
+        public void Create_SavedNotReadable_UnlessKeepReadable()
+        {
+            var plan = Plan(Precision.Rgb24, 8, 2048);
+            texture = MapTextures.Create(plan.Maps[0], plan, 0, new byte[8 * 4 * 3]);
+            Assert.AreEqual(false, ReadWriteFlag.Get(texture));
+            Object.DestroyImmediate(texture);
+            texture = MapTextures.Create(plan.Maps[0], plan, 0, new byte[8 * 4 * 3], keepReadable: true);
+            Assert.AreEqual(true, ReadWriteFlag.Get(texture));
+        }
+
+        [Test]
         public void Create_WrappedHalf_PointFiltered()
         {
             var plan = Plan(Precision.Half, 8, 4);

@@ -63,6 +63,32 @@ namespace GPUAnimBaker.Editor.Tests
         }
 
         [Test]
+        public void Create_IdsFitHalfFloats_SavedNotReadable_DataStillThereInTheEditor()
+        {
+            mesh = MeshAssets.Create(Baked(3, 2, MeshChannels.Uv), "Fox_AnimMesh_2Copies");
+            Assert.AreEqual(false, ReadWriteFlag.Get(mesh));
+            // The Editor reads a non-readable mesh outside Play mode: the data is kept for the asset.
+            var ids = new List<Vector4>();
+            mesh.GetUVs(MeshChannelNames.VertexIdUvChannel, ids);
+            Assert.AreEqual(6, ids.Count);
+            Assert.AreEqual(2f, ids[5].x);
+        }
+
+        [Test]
+        public void Create_IdsBeyondHalfFloats_SavedReadable()
+        {
+            mesh = MeshAssets.Create(Baked(2050, 1, MeshChannels.None), "Fox_AnimMesh");
+            Assert.AreEqual(true, ReadWriteFlag.Get(mesh));
+        }
+
+        [Test]
+        public void Create_KeepReadable_SavedReadable()
+        {
+            mesh = MeshAssets.Create(Baked(3, 1, MeshChannels.Uv), "Fox_AnimMesh", keepReadable: true);
+            Assert.AreEqual(true, ReadWriteFlag.Get(mesh));
+        }
+
+        [Test]
         public void Create_ManyVertices_Uses32BitIndices()
         {
             mesh = MeshAssets.Create(Baked(40000, 2, MeshChannels.None), "Fox_AnimMesh_2Copies");

@@ -1,0 +1,21 @@
+// Test-only stubs: the graphics device the Editor runs with. Each member verified in UnityCsReference 2019.4.41f1 and 6000.0.22f1.
+using System;
+
+namespace UnityEngine.Rendering
+{
+    // Runtime/Export/Graphics/GraphicsEnums.cs (only the value the baker tests)
+    public enum GraphicsDeviceType
+    {
+        Null = 4
+    }
+}
+
+namespace UnityEngine
+{
+    // 2019.4 and 6000: Runtime/Export/SystemInfo/SystemInfo.bindings.cs
+    public sealed class SystemInfo
+    {
+        public static Rendering.GraphicsDeviceType graphicsDeviceType { get { throw new NotImplementedException(); } }
+        public static bool SupportsTextureFormat(TextureFormat format) { throw new NotImplementedException(); }
+    }
+}
