@@ -118,7 +118,7 @@ namespace GPUAnimBaker.Editor
         /// The state that plays <paramref name="clipName"/>: the state of that name, else the state whose clip has
         /// that name (a prefab may hold a clip under another state name, as AddClip(clip, "Other") does).
         /// </summary>
-        static AnimationState StateOf(Animation animation, string clipName)
+        internal static AnimationState StateOf(Animation animation, string clipName)
         {
             var named = animation[clipName];
             if (named != null) return named;

@@ -20,7 +20,10 @@ namespace GPUAnimBaker.Tests
 
         // String literals of the bake window that are not GuiText keys, each for a reason: the menu path
         // (Unity's menus are English), the product name (window and dialog titles), and separators.
-        static readonly string[] NotLabels = { "Tools/GPU Anim Baker/Bake Window", "GPU Anim Baker", "", "\\n" };
+        static readonly string[] NotLabels =
+        {
+            "Tools/GPU Anim Baker/Bake Window", "Tools/GPU Anim Baker/Preview Window", "GPU Anim Baker", "GPU Anim Preview", "", "\\n"
+        };
 
         // Console lines stay English, like every log of the package.
         const string LogPrefix = "GPU Anim Baker: ";
@@ -69,24 +72,25 @@ namespace GPUAnimBaker.Tests
         public void TheBakeWindowShowsOnlyTableText()
         {
             var literals = new List<string>();
-            var sources = BakeWindowSources();
+            var sources = WindowSources();
             foreach (var file in sources) literals.AddRange(Literals(File.ReadAllText(file)));
             var wrong = literals.Where(l => !GuiText.Has(l) && !NotLabels.Contains(l) && !l.StartsWith(LogPrefix, StringComparison.Ordinal)).ToArray();
             Assert.IsEmpty(wrong, "text of the bake window that is no GuiText key (add it to Runtime/Core/GuiText.cs): " + string.Join(" | ", wrong));
             Assert.Contains("bake.precision", literals);
             Assert.Contains("bake.keepReadable", literals);
             Assert.Contains("bake.rootMotion.InPlace.note", literals);
+            Assert.Contains("preview.noClip", literals);
         }
 
         [Test]
         public void EveryBakeKeyIsUsedByTheWindow()
         {
-            var text = string.Join("\n", BakeWindowSources().Select(File.ReadAllText).ToArray());
+            var text = string.Join("\n", WindowSources().Select(File.ReadAllText).ToArray());
             var used = new HashSet<string>(Literals(text));
             var options = new HashSet<string>();
             var prefixes = CheckOptions(text, options);
             CollectionAssert.AreEquivalent(new[] { "bake.layout", "bake.rootMotion" }, prefixes);
-            foreach (var key in GuiText.Keys.Where(k => k.StartsWith("bake.", StringComparison.Ordinal)))
+            foreach (var key in GuiText.Keys.Where(k => k.StartsWith("bake.", StringComparison.Ordinal) || k.StartsWith("preview.", StringComparison.Ordinal)))
             {
                 var control = key.EndsWith(".tip", StringComparison.Ordinal) ? key.Substring(0, key.Length - 4) : key;
                 Assert.IsTrue(used.Contains(control) || options.Contains(key), key + " is in GuiText but the bake window never shows it");
@@ -163,13 +167,15 @@ namespace GPUAnimBaker.Tests
             return prefixes;
         }
 
-        static string[] BakeWindowSources()
+        static string[] WindowSources()
         {
             var editor = Path.Combine(PackageRoot(), "Editor");
             Assert.IsTrue(Directory.Exists(editor), "the package's Editor folder is not at " + editor);
             var files = Directory.GetFiles(editor, "BakeWindow*.cs");
             Assert.GreaterOrEqual(files.Length, 2, "the bake window's sources are not in " + editor);
-            return files;
+            var preview = Path.Combine(editor, "GPUAnimPreviewWindow.cs");
+            Assert.IsTrue(File.Exists(preview), "the preview window's source is not at " + preview);
+            return files.Concat(new[] { preview }).ToArray();
         }
 
         /// <summary>The package folder: two above this file, where the compiler read it.</summary>

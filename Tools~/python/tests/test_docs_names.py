@@ -139,6 +139,8 @@ UNITY_API = {
     "SRPDefaultUnlit",  # the LightMode URP gives a pass without one
     "Mesh", "Material", "Shader", "GameObject", "MonoBehaviour", "ScriptableObject", "MeshFilter", "MeshRenderer",
     "SystemInfo",       # SystemInfo.maxTextureSize, checked on a device
+    "OnPreprocessAsset", "OnPreprocessModel",  # AssetPostprocessor messages
+    "PreviewRenderUtility",  # the preview window draws through it
 }
 
 # Members every MonoBehaviour / ScriptableObject has from Unity's base classes.
