@@ -1,4 +1,6 @@
 using System;
+using System.Collections.Generic;
+using System.IO;
 using UnityEditor;
 using UnityEngine;
 
@@ -57,14 +59,19 @@ namespace GPUAnimBaker.Editor
     }
 
     /// <summary>
-    /// Registers the scope's <see cref="ImportRuleDependency"/> names on every domain load (as Unity's own
-    /// postprocessor dependencies are registered), whenever the window saves the scope, and when the
-    /// settings file changes on disk (a teammate's change pulled through version control): the file is
-    /// checked every two seconds outside Play mode, and a change re-registers and refreshes, so the
-    /// models under the entries that changed re-import.
+    /// Keeps Unity's view of the scope current. It registers the scope's <see cref="ImportRuleDependency"/>
+    /// names on every domain load (as Unity registers its own postprocessor dependencies), and applies a
+    /// changed scope (saved by the window, or changed on disk by a teammate's change pulled through version
+    /// control: the file is checked every two seconds outside Play mode): it registers the new names and
+    /// re-imports the models under the entries added or removed since the scope last applied on this
+    /// machine (kept in <see cref="AppliedPath"/>). The forced re-import also reaches models imported before
+    /// the package was installed, which declared no dependency.
     /// </summary>
     static class ImportRuleDependencies
     {
+        /// <summary>The scope as last applied on this machine: per machine, so in Library/, not committed.</summary>
+        const string AppliedPath = "Library/GPUAnimBakerImportRulesApplied.json";
+
         static readonly TimeSpan CheckInterval = TimeSpan.FromSeconds(2);
         static DateTime lastCheck;
         static string registeredText;
@@ -72,12 +79,29 @@ namespace GPUAnimBaker.Editor
         [InitializeOnLoadMethod]
         static void Initialize()
         {
+            // Import worker processes import; registering there is refused, and the main Editor applies.
+#if UNITY_2020_2_OR_NEWER
+            if (AssetDatabase.IsAssetImportWorkerProcess()) return;
+#else
+            if (UnityEditor.Experimental.AssetDatabaseExperimental.IsAssetImportWorkerProcess()) return;
+#endif
             Register();
+            // A scope changed while the Editor was closed: re-import after the domain load, not during it.
+            EditorApplication.delayCall += Apply;
             EditorApplication.update += CheckFile;
         }
 
-        /// <summary>Registers the names of the scope on disk, and only those.</summary>
-        public static void Register()
+        /// <summary>Registers the scope on disk and re-imports the models of the entries that changed.</summary>
+        public static void Apply()
+        {
+            var scope = Register();
+            var changes = ImportRuleDependency.Changes(ReadApplied(), scope);
+            File.WriteAllText(AppliedPath, JsonUtility.ToJson(scope, true) + "\n");
+            Reimport(changes);
+        }
+
+        /// <summary>Registers the names of the scope on disk, and only those; returns that scope.</summary>
+        static ImportScope Register()
         {
             registeredText = ImportRuleSettings.ReadText();
             var scope = ImportRuleSettings.Parse(registeredText);
@@ -90,6 +114,44 @@ namespace GPUAnimBaker.Editor
             foreach (var name in ImportRuleDependency.Registered(scope))
                 UnityEditor.Experimental.AssetDatabaseExperimental.RegisterCustomDependency(name, value);
 #endif
+            return scope;
+        }
+
+        /// <summary>The scope last applied here; null when it never was (every entry then counts as a change).</summary>
+        static ImportScope ReadApplied()
+        {
+            try
+            {
+                return File.Exists(AppliedPath) ? JsonUtility.FromJson<ImportScope>(File.ReadAllText(AppliedPath)) : null;
+            }
+            catch (Exception e) when (e is IOException || e is ArgumentException)
+            {
+                return null;
+            }
+        }
+
+        static void Reimport(ImportScope changes)
+        {
+            var paths = new SortedSet<string>(StringComparer.Ordinal);
+            foreach (var folder in changes.Folders)
+                if (AssetDatabase.IsValidFolder(folder))
+                    foreach (var guid in AssetDatabase.FindAssets("t:Model", new[] { folder }))
+                        paths.Add(AssetDatabase.GUIDToAssetPath(guid));
+            foreach (var guid in changes.MarkedModels)
+            {
+                var path = AssetDatabase.GUIDToAssetPath(guid);
+                if (!string.IsNullOrEmpty(path)) paths.Add(path);
+            }
+            if (paths.Count == 0) return;
+            AssetDatabase.StartAssetEditing();
+            try
+            {
+                foreach (var path in paths) AssetDatabase.ImportAsset(path, ImportAssetOptions.ForceUpdate);
+            }
+            finally
+            {
+                AssetDatabase.StopAssetEditing();
+            }
         }
 
         static void CheckFile()
@@ -97,9 +159,7 @@ namespace GPUAnimBaker.Editor
             var now = DateTime.UtcNow;
             if (EditorApplication.isPlayingOrWillChangePlaymode || now - lastCheck < CheckInterval) return;
             lastCheck = now;
-            if (ImportRuleSettings.ReadText() == registeredText) return;
-            Register();
-            AssetDatabase.Refresh();
+            if (ImportRuleSettings.ReadText() != registeredText) Apply();
         }
     }
 }

@@ -1,5 +1,4 @@
 using System.IO;
-using UnityEditor;
 using UnityEngine;
 
 namespace GPUAnimBaker.Editor
@@ -44,15 +43,13 @@ namespace GPUAnimBaker.Editor
         }
 
         /// <summary>
-        /// Writes the scope, registers its import dependencies and, with <paramref name="refresh"/>, refreshes,
-        /// so the models whose entry was added or removed re-import (a removed folder's models go back to
-        /// their own import settings). A caller that re-imports the models itself passes false.
+        /// Writes the scope and applies it: registers its import dependencies and re-imports the models under
+        /// the entries added or removed (a removed folder's models go back to their own import settings).
         /// </summary>
-        public static void Save(ImportScope scope, bool refresh = true)
+        public static void Save(ImportScope scope)
         {
             File.WriteAllText(Path, JsonUtility.ToJson(scope, true) + "\n");
-            ImportRuleDependencies.Register();
-            if (refresh) AssetDatabase.Refresh();
+            ImportRuleDependencies.Apply();
         }
     }
 }

@@ -31,10 +31,10 @@ namespace GPUAnimBaker.Editor
             if (!OutputNames.IsUnderAssets(modelPath))
                 throw new BakeException(modelPath, "is in a read-only package; copy the model into Assets/ and normalize the copy");
             var scope = ImportRuleSettings.Load();
-            // Saved without a refresh: the forced import below applies the rules even to a model imported
-            // before it declared its import-rule dependencies.
-            if (scope.Mark(AssetDatabase.AssetPathToGUID(modelPath))) ImportRuleSettings.Save(scope, false);
-            AssetDatabase.ImportAsset(modelPath, ImportAssetOptions.ForceUpdate);
+            // Saving a new mark re-imports the model; one marked already is re-imported here, so the rules
+            // apply again after a hand edit of its settings.
+            if (scope.Mark(AssetDatabase.AssetPathToGUID(modelPath))) ImportRuleSettings.Save(scope);
+            else AssetDatabase.ImportAsset(modelPath, ImportAssetOptions.ForceUpdate);
         }
 
         [MenuItem("Tools/GPU Anim Baker/Normalize Import Settings of Selected Models")]
@@ -60,10 +60,7 @@ namespace GPUAnimBaker.Editor
         public static void AddFolder(string folder)
         {
             var scope = ImportRuleSettings.Load();
-            if (!scope.AddFolder(folder)) return;
-            ImportRuleSettings.Save(scope, false);
-            foreach (var guid in AssetDatabase.FindAssets("t:Model", new[] { OutputNames.Normalize(folder) }))
-                AssetDatabase.ImportAsset(AssetDatabase.GUIDToAssetPath(guid), ImportAssetOptions.ForceUpdate);
+            if (scope.AddFolder(folder)) ImportRuleSettings.Save(scope);
         }
     }
 }

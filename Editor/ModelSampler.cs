@@ -1,5 +1,7 @@
 using System;
 using System.Collections.Generic;
+using UnityEditor;
+using UnityEditor.SceneManagement;
 using UnityEngine;
 using UnityEngine.Rendering;
 using Object = UnityEngine.Object;
@@ -9,7 +11,7 @@ namespace GPUAnimBaker.Editor
     /// <summary>
     /// Samples a model: for each clip and frame, AnimationState.time, Animation.Sample, then
     /// SkinnedMeshRenderer.BakeMesh of every skinned renderer, merged in the model's root space.
-    /// Works on a hidden instance; the asset is never changed.
+    /// Works on a hidden instance in a preview scene; the asset and the open scenes are never changed.
     /// </summary>
     static class ModelSampler
     {
@@ -24,7 +26,14 @@ namespace GPUAnimBaker.Editor
 
         public static SampledModel Sample(ModelSource source, BakePlan plan, BakeSettings settings, Progress progress)
         {
-            var instance = (GameObject)Object.Instantiate(source.Asset);
+            // The instance lives in a preview scene of its own, never in the user's scene.
+            var scene = EditorSceneManager.NewPreviewScene();
+            var instance = (GameObject)PrefabUtility.InstantiatePrefab(source.Asset, scene);
+            if (instance == null)
+            {
+                EditorSceneManager.ClosePreviewScene(scene);
+                throw new BakeException(source.Facts.AssetPath, "is not a model or prefab asset Unity can instantiate; pick the model file or a prefab");
+            }
             instance.hideFlags = HideFlags.HideAndDontSave;
             var baked = new Mesh { hideFlags = HideFlags.HideAndDontSave };
             try
@@ -52,6 +61,8 @@ namespace GPUAnimBaker.Editor
                 // bake Auto at 4 bones so the result does not depend on the level (SkinningRule).
                 foreach (var renderer in renderers)
                     renderer.quality = (SkinQuality)SkinningRule.BakedBones((int)renderer.quality);
+                // In place also takes out the travel of the bone most rigs carry root motion on (RootTravel).
+                var travelBone = settings.RootMotion == RootMotion.InPlace ? TravelBone(renderers) : null;
                 var vertexCount = source.Facts.VertexCount;
                 long total = 0, done = 0;
                 foreach (var frames in plan.Frames) total += frames.Frames;
@@ -73,12 +84,23 @@ namespace GPUAnimBaker.Editor
                     state.weight = 1f;
                     // Clamp, so the final pose of a non-looping clip is sampled at its length, not wrapped to 0.
                     state.wrapMode = WrapMode.ClampForever;
+                    var travelStart = Vector3.zero;
+                    var travelEnd = Vector3.zero;
+                    if (travelBone != null)
+                    {
+                        travelStart = BonePosition(animation, state, 0f, root, travelBone);
+                        travelEnd = BonePosition(animation, state, frames.Length, root, travelBone);
+                    }
                     for (var f = 0; f < frames.Frames; f++)
                     {
                         if (progress($"{choice.Name}: frame {f + 1} of {frames.Frames}", (float)done++ / total))
                             throw new OperationCanceledException("the bake was cancelled; nothing was written");
                         state.time = frames.TimeOf(f);
                         animation.Sample();
+                        float travelX, travelZ;
+                        RootTravel.Offset(travelStart.x, travelStart.z, travelEnd.x, travelEnd.z, frames.TimeOf(f), frames.Length,
+                            out travelX, out travelZ);
+                        var untravel = Matrix4x4.TRS(new Vector3(-travelX, 0f, -travelZ), Quaternion.identity, Vector3.one);
                         var xyz = new float[3 * vertexCount];
                         var at = 0;
                         foreach (var renderer in renderers)
@@ -87,7 +109,7 @@ namespace GPUAnimBaker.Editor
                             if (baked.vertexCount != renderer.sharedMesh.vertexCount || at + 3 * baked.vertexCount > xyz.Length)
                                 throw new BakeException(renderer.name, "BakeMesh gave another vertex count than the mesh has; re-import the model");
                             var toRoot = settings.RootMotion == RootMotion.BakedIn ? rest : root.worldToLocalMatrix;
-                            var matrix = ToRoot(toRoot, renderer.transform);
+                            var matrix = untravel * ToRoot(toRoot, renderer.transform);
                             at = AppendPositions(baked, matrix, xyz, at);
                             if (c == 0 && f == 0) sampled.Parts.Add(ReadPart(renderer, baked, matrix, source.Materials));
                         }
@@ -103,6 +125,7 @@ namespace GPUAnimBaker.Editor
             {
                 Object.DestroyImmediate(baked);
                 Object.DestroyImmediate(instance);
+                EditorSceneManager.ClosePreviewScene(scene);
             }
         }
 
@@ -113,6 +136,22 @@ namespace GPUAnimBaker.Editor
         /// </summary>
         static Matrix4x4 ToRoot(Matrix4x4 worldToRoot, Transform renderer) =>
             worldToRoot * Matrix4x4.TRS(renderer.position, renderer.rotation, Vector3.one);
+
+        /// <summary>The root bone of the first skinned renderer that has one (the hips of most rigs), or null.</summary>
+        static Transform TravelBone(List<SkinnedMeshRenderer> renderers)
+        {
+            foreach (var renderer in renderers)
+                if (renderer.rootBone != null) return renderer.rootBone;
+            return null;
+        }
+
+        /// <summary>Where <paramref name="bone"/> is, in the root's space at that moment, with the clip posed at <paramref name="time"/>.</summary>
+        static Vector3 BonePosition(Animation animation, AnimationState state, float time, Transform root, Transform bone)
+        {
+            state.time = time;
+            animation.Sample();
+            return root.worldToLocalMatrix.MultiplyPoint3x4(bone.position);
+        }
 
         /// <summary>
         /// The state that plays <paramref name="clipName"/>: the state of that name, else the state whose clip has

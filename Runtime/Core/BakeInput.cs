@@ -25,7 +25,10 @@ namespace GPUAnimBaker
     /// <summary>What the bake does with the root's own animation (root motion, root scale).</summary>
     public enum RootMotion
     {
-        /// <summary>The pose relative to the root at every frame: root motion and root scale are removed (the clip plays in place).</summary>
+        /// <summary>
+        /// The pose relative to the root at every frame, less the root bone's horizontal travel across the clip
+        /// (<see cref="RootTravel"/>): root motion and root scale are removed (the clip plays in place).
+        /// </summary>
         InPlace,
 
         /// <summary>The pose relative to the root's rest transform: root motion and root scale are in the vertices.</summary>

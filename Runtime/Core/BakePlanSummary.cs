@@ -27,7 +27,7 @@ namespace GPUAnimBaker
             }
             text.AppendLine(SkinningRule.Describe(request.Model.SkinQualities));
             text.AppendLine(request.Maps.RootMotion == RootMotion.InPlace
-                ? "Root motion: removed, the clips play in place (move the instances yourself)"
+                ? "Root motion: removed (the root's motion, and the root bone's travel), the clips play in place (move the instances yourself)"
                 : "Root motion: baked into the vertices (the bounds hold the whole path)");
             text.AppendLine("Maps:");
             var filter = MapSampling.Filter(layout.Precision, layout.RowsPerFrame) == MapFilter.Bilinear ? "bilinear" : "point";

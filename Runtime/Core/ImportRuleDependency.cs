@@ -46,6 +46,31 @@ namespace GPUAnimBaker
             return names;
         }
 
+        /// <summary>
+        /// The entries of <paramref name="after"/> that <paramref name="before"/> lacks and those it had that
+        /// <paramref name="after"/> lacks (folders compared as the scope compares them): the models under them
+        /// are the ones to re-import. A model imported before it declared its dependencies (before the package
+        /// was installed) re-imports only this way. No <paramref name="before"/> (never applied on this
+        /// machine) makes every entry of <paramref name="after"/> a change.
+        /// </summary>
+        public static ImportScope Changes(ImportScope before, ImportScope after)
+        {
+            before = before ?? new ImportScope();
+            var changes = new ImportScope();
+            foreach (var pair in new[] { new[] { before, after }, new[] { after, before } })
+            {
+                var other = new HashSet<string>(Registered(pair[0]), StringComparer.Ordinal);
+                foreach (var folder in pair[1].Folders)
+                    if (OutputNames.Normalize(folder).Length > 0 && !other.Contains(FolderName(folder)) &&
+                        !changes.Folders.Exists(f => FolderName(f) == FolderName(folder)))
+                        changes.Folders.Add(OutputNames.Normalize(folder));
+                foreach (var guid in pair[1].MarkedModels)
+                    if (!string.IsNullOrEmpty(guid) && !other.Contains(MarkName(guid)) && !changes.MarkedModels.Contains(guid))
+                        changes.MarkedModels.Add(guid);
+            }
+            return changes;
+        }
+
         /// <summary>The names the Editor registers for <paramref name="scope"/>, each with <see cref="RuledValue"/>.</summary>
         public static List<string> Registered(ImportScope scope)
         {

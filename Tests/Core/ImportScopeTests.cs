@@ -172,6 +172,30 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
+        public void Changes_AreTheEntriesAddedOrRemoved()
+        {
+            var before = Scope(new[] { "Assets/Other", "Assets/Baked" }, "Assets/Root.fbx");
+            var after = Scope(new[] { "Assets/BAKED/", "Assets/New" }, "Assets/Other/Bird.fbx");
+            var changes = ImportRuleDependency.Changes(before, after);
+            CollectionAssert.AreEquivalent(new[] { "Assets/New", "Assets/Other" }, changes.Folders, "a folder in both, in another case, is no change");
+            CollectionAssert.AreEquivalent(new[] { GuidOf("Assets/Other/Bird.fbx"), GuidOf("Assets/Root.fbx") }, changes.MarkedModels);
+            var same = ImportRuleDependency.Changes(after, after);
+            Assert.AreEqual(0, same.Folders.Count + same.MarkedModels.Count);
+        }
+
+        [Test]
+        public void Changes_NeverAppliedHereMakesEveryEntryAChange()
+        {
+            var scope = Scope(new[] { "Assets/Baked" }, "Assets/Root.fbx");
+            var changes = ImportRuleDependency.Changes(null, scope);
+            CollectionAssert.AreEqual(scope.Folders, changes.Folders);
+            CollectionAssert.AreEqual(scope.MarkedModels, changes.MarkedModels);
+            // A model the changes cover is exactly one whose coverage may have changed.
+            foreach (var model in Models)
+                Assert.AreEqual(scope.Covers(model, GuidOf(model)), changes.Covers(model, GuidOf(model)), model);
+        }
+
+        [Test]
         public void Dependency_ValueCarriesTheRulesVersion()
         {
             StringAssert.Contains(ImportRuleDependency.RulesVersion.ToString(), ImportRuleDependency.RuledValue);

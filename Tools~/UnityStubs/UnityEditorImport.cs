@@ -20,8 +20,13 @@ namespace UnityEditor
         public static void RegisterCustomDependency(string dependency, Hash128 hashOfValue) { throw new NotImplementedException(); }
         public static uint UnregisterCustomDependencyPrefixFilter(string prefixFilter) { throw new NotImplementedException(); }
 
-        // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs (2019.4 :194, 6000 :386)
-        public static void Refresh() { throw new NotImplementedException(); }
+        // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs (2020.2.7f1 :743, 6000 :995);
+        // 2019.4 has it as AssetDatabaseExperimental's, below.
+        public static bool IsAssetImportWorkerProcess() { throw new NotImplementedException(); }
+
+        // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs (2019.4 :117, :120; 6000 :194, :199)
+        public static void StartAssetEditing() { throw new NotImplementedException(); }
+        public static void StopAssetEditing() { throw new NotImplementedException(); }
     }
 }
 
@@ -36,11 +41,12 @@ namespace UnityEditor.AssetImporters
 
 namespace UnityEditor.Experimental
 {
-    // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabaseExperimental.bindings.cs (2019.4 :208, :211 only;
+    // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabaseExperimental.bindings.cs (2019.4 :208, :211, :214 only;
     // obsolete as an error in Unity 6): the package calls them before UNITY_2020_2_OR_NEWER.
     public sealed class AssetDatabaseExperimental
     {
         public static void RegisterCustomDependency(string dependency, Hash128 hashOfValue) { throw new NotImplementedException(); }
         public static uint UnregisterCustomDependencyPrefixFilter(string prefixFilter) { throw new NotImplementedException(); }
+        public static bool IsAssetImportWorkerProcess() { throw new NotImplementedException(); }
     }
 }

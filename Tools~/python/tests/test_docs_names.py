@@ -141,6 +141,7 @@ UNITY_API = {
     "SystemInfo",       # SystemInfo.maxTextureSize, checked on a device
     "OnPreprocessAsset", "OnPreprocessModel",  # AssetPostprocessor messages
     "PreviewRenderUtility",  # the preview window draws through it
+    "BuildPipeline",    # BuildPipeline.BuildPlayer, for build scripts
 }
 
 # Members every MonoBehaviour / ScriptableObject has from Unity's base classes.
