@@ -6,7 +6,8 @@ namespace GPUAnimBaker.Editor
     /// <summary>Creates map textures from baked texel data: linear, no mipmaps, clamped, filtered as the layout allows.</summary>
     static class MapTextures
     {
-        static TextureFormat FormatOf(Precision precision) => precision == Precision.Half ? TextureFormat.RGBAHalf : TextureFormat.RGB24;
+        static TextureFormat FormatOf(Precision precision) =>
+            precision.TextureFormat() == TextureFormatName.RGBAHalf ? TextureFormat.RGBAHalf : TextureFormat.RGB24;
 
         /// <summary>
         /// Throws before sampling when this Editor cannot create the maps' format. new Texture2D of a format the

@@ -31,7 +31,7 @@ namespace GPUAnimBaker
                 : "Root motion: baked into the vertices (the bounds hold the whole path)");
             text.AppendLine("Maps:");
             var filter = MapSampling.Filter(layout.Precision, layout.RowsPerFrame) == MapFilter.Bilinear ? "bilinear" : "point";
-            var perTexel = layout.Precision == Precision.Half ? 8 : 3;
+            var perTexel = MapEncoding.Of(layout.Precision).StoredBytesPerTexel;
             foreach (var map in layout.Maps)
                 text.AppendLine($"  {map.Name}: {map.Width} x {map.Height}, {Count(map.Files.Length, "texture", "textures")}, " +
                                 $"{Bytes((long)map.Width * map.Height * perTexel * map.Files.Length)}, {filter}");

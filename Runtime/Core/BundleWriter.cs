@@ -231,7 +231,7 @@ namespace GPUAnimBaker
                 for (var f = 0; f < map.Files.Length; f++)
                 {
                     var path = Path.Combine(dir, map.Files[f]);
-                    if (plan.Precision == Precision.Half)
+                    if (plan.Precision.TextureFormat() == TextureFormatName.RGBAHalf)
                         using (var stream = File.Create(path))
                             NpyWriter.WriteHalfMap(stream, map.Width, map.Height, result.Maps[m][f]);
                     else

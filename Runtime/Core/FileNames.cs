@@ -71,8 +71,8 @@ namespace GPUAnimBaker
         /// <summary>The files of a map set in a bundle: one, or high then low bytes for rgb24x2.</summary>
         public static string[] MapFiles(string mapName, Precision precision)
         {
-            if (precision == Precision.Rgb24x2) return new[] { mapName + "_Hi.png", mapName + "_Lo.png" };
-            return new[] { mapName + (precision == Precision.Half ? ".npy" : ".png") };
+            var encoding = MapEncoding.Of(precision);
+            return System.Array.ConvertAll(encoding.FileSuffixes, suffix => mapName + suffix + encoding.FileExtension);
         }
 
         /// <summary>Bundle folder of a clip's reference frames.</summary>

@@ -64,13 +64,13 @@ namespace GPUAnimBaker
         public ClipPlacement[] Clips { get; private set; }
 
         /// <summary>Bytes the maps take as stored (3 per RGB24 texel, 8 per RGBAHalf texel; no mipmaps).</summary>
-        public long TextureBytes => MapBytes(Precision == Precision.Half ? 8 : 3);
+        public long TextureBytes => MapBytes(MapEncoding.Of(Precision).StoredBytesPerTexel);
 
         /// <summary>
         /// Bytes the maps take on most GPUs, which have no 3-byte format and expand RGB24 to RGBA32
         /// when the texture loads (Unity's TextureFormat.RGB24 notes it): 4 per RGB24 texel.
         /// </summary>
-        public long GpuTextureBytes => MapBytes(Precision == Precision.Half ? 8 : 4);
+        public long GpuTextureBytes => MapBytes(MapEncoding.Of(Precision).GpuBytesPerTexel);
 
         long MapBytes(int perTexel)
         {

@@ -13,14 +13,11 @@ namespace GPUAnimBaker
     public static class MapSampling
     {
         /// <summary>
-        /// Bilinear only where frames of a clip sit in adjacent rows (one row per frame) of one 8-bit
-        /// map: the high and low bytes of rgb24x2 do not interpolate, and half-float filtering is
-        /// not exact enough at texel centres on every GPU (Mesa llvmpipe blends in 1/256 of the
-        /// next row), so half maps are point-sampled and blended in the shader.
+        /// Bilinear only where frames of a clip sit in adjacent rows (one row per frame) of a map whose
+        /// encoding filters (<see cref="MapEncoding.Filterable"/>: the high and low bytes of rgb24x2 do
+        /// not interpolate, nor do half floats exactly enough on every GPU).
         /// </summary>
         public static MapFilter Filter(Precision precision, int rowsPerFrame) =>
-            rowsPerFrame == 1 && (precision == Precision.Rgb24 || precision == Precision.Rgb24Axis)
-                ? MapFilter.Bilinear
-                : MapFilter.Point;
+            rowsPerFrame == 1 && MapEncoding.Of(precision).Filterable ? MapFilter.Bilinear : MapFilter.Point;
     }
 }

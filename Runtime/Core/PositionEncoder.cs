@@ -20,7 +20,7 @@ namespace GPUAnimBaker
         }
 
         /// <summary>Bytes one map file of <paramref name="width"/> x <paramref name="height"/> texels takes.</summary>
-        public int BytesPerMap(int width, int height) => width * height * (precision == Precision.Half ? 8 : 3);
+        public int BytesPerMap(int width, int height) => width * height * MapEncoding.Of(precision).StoredBytesPerTexel;
 
         /// <summary>Allocates the file buffers of a map set.</summary>
         public byte[][] CreateMaps(int width, int height)

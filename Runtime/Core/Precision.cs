@@ -15,43 +15,33 @@ namespace GPUAnimBaker
         Half
     }
 
-    /// <summary>The names precision modes have in job files, manifests and the docs.</summary>
+    /// <summary>The facts of precision modes, read from their <see cref="MapEncoding"/>.</summary>
     public static class PrecisionNames
     {
-        static readonly string[] Names = { "rgb24", "rgb24-axis", "rgb24x2", "half" };
-        static readonly string[] FileTokens = { "RGB24", "RGB24Axis", "RGB24x2", "RGBAHalf" };
+        static readonly MapEncoding[] Positions = MapEncoding.For(StreamKind.Position);
 
-        public static string ToName(this Precision precision) => Names[(int)precision];
+        /// <summary>The name in job files, manifests and the docs, for example <c>rgb24-axis</c>.</summary>
+        public static string ToName(this Precision precision) => MapEncoding.Of(precision).Name;
 
         /// <summary>Suffix used in map names, for example <c>RGB24Axis</c>.</summary>
-        public static string ToFileToken(this Precision precision) => FileTokens[(int)precision];
+        public static string ToFileToken(this Precision precision) => MapEncoding.Of(precision).FileToken;
 
         public static bool TryParse(string name, out Precision precision)
         {
-            var index = Array.IndexOf(Names, name);
+            var index = Array.FindIndex(Positions, e => e.Name == name);
             precision = index < 0 ? Precision.Rgb24 : (Precision)index;
             return index >= 0;
         }
 
-        public static string AllNames => string.Join(" | ", Names);
+        public static string AllNames => string.Join(" | ", Array.ConvertAll(Positions, e => e.Name));
 
         /// <summary>Number of 8-bit maps (or the one half map) a map set holds.</summary>
-        public static int MapsPerSet(this Precision precision) => precision == Precision.Rgb24x2 ? 2 : 1;
+        public static int MapsPerSet(this Precision precision) => MapEncoding.Of(precision).TexturesPerSet;
 
         /// <summary>Largest stored integer per channel (255, 65535), or 0 for half floats.</summary>
-        public static int Levels(this Precision precision)
-        {
-            switch (precision)
-            {
-                case Precision.Rgb24:
-                case Precision.Rgb24Axis: return 255;
-                case Precision.Rgb24x2: return 65535;
-                default: return 0;
-            }
-        }
+        public static int Levels(this Precision precision) => MapEncoding.Of(precision).Levels;
 
-        public static TextureFormatName TextureFormat(this Precision precision) =>
-            precision == Precision.Half ? TextureFormatName.RGBAHalf : TextureFormatName.RGB24;
+        public static TextureFormatName TextureFormat(this Precision precision) => MapEncoding.Of(precision).TextureFormat;
     }
 
     /// <summary>Texture formats a map can have, named as Unity's <c>TextureFormat</c> names them.</summary>

@@ -52,12 +52,10 @@ namespace GPUAnimBaker
     /// <summary>Shader keywords a bake decides (the inspector sets the others).</summary>
     public static class ShaderKeywords
     {
-        static readonly string[] Precisions = { "_PRECISION_RGB24", "_PRECISION_RGB24_AXIS", "_PRECISION_RGB24X2", "_PRECISION_HALF" };
-
         /// <summary>The keyword of a precision mode; exactly one is enabled on a material.</summary>
-        public static string Of(Precision precision) => Precisions[(int)precision];
+        public static string Of(Precision precision) => MapEncoding.Of(precision).Keyword;
 
         /// <summary>Every precision keyword, in <see cref="Precision"/> order.</summary>
-        public static string[] AllPrecisions => (string[])Precisions.Clone();
+        public static string[] AllPrecisions => System.Array.ConvertAll(MapEncoding.For(StreamKind.Position), e => e.Keyword);
     }
 }

@@ -104,7 +104,9 @@ def test_urp_material_properties_are_all_in_unity_per_material():
 def test_names_shared_with_the_baker_exist_in_the_shaders():
     names = (REPO_ROOT / "Runtime" / "Core" / "ShaderPropertyNames.cs").read_text()
     constants = re.findall(r'const string \w+ = "(_\w+)"', names)
-    keywords = re.findall(r'"(_PRECISION_\w+)"', names)
+    # The precision keywords are the position encodings' (one table: Runtime/Core/MapEncoding.cs).
+    encodings = (REPO_ROOT / "Runtime" / "Core" / "MapEncoding.cs").read_text()
+    keywords = re.findall(r'StreamKind\.Position, "\w+", "(_PRECISION_\w+)"', encodings)
     assert constants and len(keywords) == 4
     for pipeline, path in SHADER_FILES.items():
         declared = {name for name, _ in properties(path.read_text())}

@@ -1,0 +1,50 @@
+using System;
+using System.Linq;
+using NUnit.Framework;
+
+namespace GPUAnimBaker.Tests
+{
+    public class MapEncodingTests
+    {
+        [Test]
+        public void EveryPrecisionHasItsPositionEncodingInOrder()
+        {
+            var positions = MapEncoding.For(StreamKind.Position);
+            var precisions = (Precision[])Enum.GetValues(typeof(Precision));
+            Assert.AreEqual(precisions.Length, positions.Length);
+            foreach (var precision in precisions)
+            {
+                Assert.AreSame(positions[(int)precision], MapEncoding.Of(precision));
+                Assert.AreEqual(StreamKind.Position, MapEncoding.Of(precision).Stream);
+            }
+        }
+
+        [Test]
+        public void NamesTokensAndKeywordsAreUnique()
+        {
+            foreach (var field in new Func<MapEncoding, string>[] { e => e.Name, e => e.FileToken, e => e.Keyword })
+                CollectionAssert.AllItemsAreUnique(MapEncoding.All.Select(field).ToArray());
+            foreach (var e in MapEncoding.All) Assert.AreSame(e, MapEncoding.Named(e.Name));
+            Assert.IsNull(MapEncoding.Named("rgb48"));
+        }
+
+        [Test]
+        public void TheFactsOfEachEncoding()
+        {
+            Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGB24x2_Hi.png", "Fox_Run_AnimMap_RGB24x2_Lo.png" },
+                FileNames.MapFiles("Fox_Run_AnimMap_RGB24x2", Precision.Rgb24x2));
+            Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGBAHalf.npy" }, FileNames.MapFiles("Fox_Run_AnimMap_RGBAHalf", Precision.Half));
+            Assert.AreEqual(4, MapEncoding.Of(Precision.Rgb24).GpuBytesPerTexel, "RGB24 loads as RGBA32 on most GPUs");
+            Assert.AreEqual(3, MapEncoding.Of(Precision.Rgb24).StoredBytesPerTexel);
+            Assert.AreEqual(8, MapEncoding.Of(Precision.Half).GpuBytesPerTexel);
+            Assert.AreEqual(MapFilter.Bilinear, MapSampling.Filter(Precision.Rgb24Axis, 1));
+            Assert.AreEqual(MapFilter.Point, MapSampling.Filter(Precision.Rgb24Axis, 2));
+            Assert.AreEqual(MapFilter.Point, MapSampling.Filter(Precision.Rgb24x2, 1));
+            var normals = MapEncoding.For(StreamKind.Normal);
+            Assert.AreEqual(new[] { "oct24" }, normals.Select(e => e.Name).ToArray());
+            Assert.AreEqual(NormalOct24.MaxCode, normals[0].Levels);
+            Assert.IsFalse(normals[0].Filterable, "packed 12-bit codes do not interpolate");
+            Assert.AreEqual("rgb24 | rgb24-axis | rgb24x2 | half", PrecisionNames.AllNames);
+        }
+    }
+}
