@@ -64,7 +64,7 @@ namespace GPUAnimBaker.Editor
             var submeshMaterials = new Material[baked.Materials.Length];
             for (var s = 0; s < submeshMaterials.Length; s++) submeshMaterials[s] = materials[baked.Materials[s]];
             data.SetBake(baked.BaseVertexCount, baked.Copies, layout.Precision, layout.Layout, result.SamplerParams,
-                MapSets(textures), Clips(plan), mesh, submeshMaterials);
+                MapSets(layout, textures), Clips(plan), mesh, submeshMaterials);
             if (ownership.Actions[dataPath] == OutputAction.Create) AssetDatabase.CreateAsset(data, dataPath);
             foreach (var material in materials)
             {
@@ -121,10 +121,16 @@ namespace GPUAnimBaker.Editor
             AssetDatabase.CreateFolder(folder.Substring(0, slash), folder.Substring(slash + 1));
         }
 
-        static GPUAnimMapSet[] MapSets(Texture2D[][] textures)
+        static GPUAnimMapSet[] MapSets(LayoutPlan layout, Texture2D[][] textures)
         {
             var sets = new GPUAnimMapSet[textures.Length];
-            for (var m = 0; m < sets.Length; m++) sets[m] = new GPUAnimMapSet(textures[m][0], textures[m].Length > 1 ? textures[m][1] : null);
+            for (var m = 0; m < sets.Length; m++)
+            {
+                var positions = layout.Maps[m].Texture(StreamKind.Position);
+                var normals = layout.Maps[m].Texture(StreamKind.Normal);
+                sets[m] = new GPUAnimMapSet(textures[m][positions.FirstFile], positions.Files.Length > 1 ? textures[m][positions.FirstFile + 1] : null,
+                    normals != null ? textures[m][normals.FirstFile] : null);
+            }
             return sets;
         }
 
@@ -134,8 +140,8 @@ namespace GPUAnimBaker.Editor
             for (var c = 0; c < clips.Length; c++)
             {
                 var placement = plan.Layout.Clips[c];
-                clips[c] = new GPUAnimClip(plan.Clips[c].Name, placement.Map, placement.FirstRow, placement.Frames, placement.RowsPerFrame,
-                    plan.Frames[c].Length, plan.Frames[c].Loop);
+                clips[c] = new GPUAnimClip(plan.Clips[c].Name, placement.Map, placement.FirstRow, placement.FrameCount, placement.RowsPerFrame,
+                    plan.FramePlans[c].Length, plan.FramePlans[c].Loop);
             }
             return clips;
         }

@@ -126,6 +126,7 @@ namespace GPUAnimBaker.Editor
             EditorGUILayout.LabelField(T(rootMotion == RootMotion.InPlace ? "bake.rootMotion.InPlace.note" : "bake.rootMotion.BakedIn.note"),
                 EditorStyles.wordWrappedMiniLabel);
             precision = (Precision)Popup("bake.precision", (int)precision, PrecisionLabels);
+            normals = (NormalsChoice)Popup("bake.normals", (int)normals, GuiText.Options<NormalsChoice>("bake.normals", language));
             layout = (Layout)Popup("bake.layout", (int)layout, GuiText.Options<Layout>("bake.layout", language));
             maxWidth = EditorGUILayout.IntField(C("bake.maxWidth"), maxWidth);
             maxHeight = EditorGUILayout.IntField(C("bake.maxHeight"), maxHeight);
@@ -260,7 +261,7 @@ namespace GPUAnimBaker.Editor
 
         void BakeBatch(BakeRequest request, List<string> paths)
         {
-            var failures = BatchBaker.BakeAll(paths, request.Maps, request.Mesh, 0f, shader, validationExport ? ExportRoot : null, false);
+            var failures = BatchBaker.BakeAll(paths, request.Settings, request.Mesh, 0f, shader, validationExport ? ExportRoot : null, false);
             EditorUtility.DisplayDialog(Product,
                 failures.Count == 0 ? F("bake.baked", paths.Count) : string.Join("\n", failures.ToArray()), T("bake.ok"));
             GUIUtility.ExitGUI();

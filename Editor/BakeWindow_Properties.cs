@@ -8,6 +8,7 @@ namespace GPUAnimBaker.Editor
         [SerializeField] Shader shader;
         [SerializeField] RootMotion rootMotion = RootMotion.InPlace;
         [SerializeField] Precision precision = Precision.Rgb24;
+        [SerializeField] NormalsChoice normals = NormalsChoice.Auto;
         [SerializeField] Layout layout = Layout.PerClip;
         [SerializeField] int maxWidth = LayoutPlan.DefaultMaxWidth;
         [SerializeField] int maxHeight = LayoutPlan.DefaultMaxHeight;
@@ -40,12 +41,13 @@ namespace GPUAnimBaker.Editor
         BakeRequest Request()
         {
             var request = new BakeRequest { Model = model != null ? model.Facts : new ModelFacts() };
-            request.Maps.RootMotion = rootMotion;
-            request.Maps.Precision = precision;
-            request.Maps.Layout = layout;
-            request.Maps.MaxWidth = maxWidth;
-            request.Maps.MaxHeight = maxHeight;
-            request.Maps.AllowFarVertices = allowFarVertices;
+            request.Settings.RootMotion = rootMotion;
+            request.Settings.Precision = precision;
+            request.Settings.Normals = NormalsRule.Resolve(normals, ShaderDefaults.ReadsNormals(ShaderDefaults.Choose(shader)));
+            request.Settings.Layout = layout;
+            request.Settings.MaxWidth = maxWidth;
+            request.Settings.MaxHeight = maxHeight;
+            request.Settings.AllowFarVertices = allowFarVertices;
             request.Mesh.Copies = copies;
             request.Mesh.Keep = keep;
             request.Mesh.Allow32BitIndices = allow32BitIndices;

@@ -10,10 +10,10 @@ namespace GPUAnimBaker.Editor
     static class BatchBaker
     {
         /// <summary>A request for <paramref name="source"/> with every Legacy clip included, each with its own loop setting.</summary>
-        public static BakeRequest DefaultRequest(ModelSource source, BakeSettings maps, MeshBuildSettings mesh, float sampleRate)
+        public static BakeRequest DefaultRequest(ModelSource source, BakeSettings settings, MeshBuildSettings mesh, float sampleRate)
         {
             foreach (var clip in source.Facts.Clips) clip.SampleRate = sampleRate;
-            return new BakeRequest { Model = source.Facts, Maps = maps, Mesh = mesh };
+            return new BakeRequest { Model = source.Facts, Settings = settings, Mesh = mesh };
         }
 
         /// <summary>
@@ -21,7 +21,7 @@ namespace GPUAnimBaker.Editor
         /// <paramref name="exportRoot"/>, each model's validation bundle goes to exportRoot/&lt;model&gt;.
         /// Returns one line per failure (empty when all baked). Cancelling stops the batch.
         /// </summary>
-        public static List<string> BakeAll(IList<string> paths, BakeSettings maps, MeshBuildSettings mesh, float sampleRate,
+        public static List<string> BakeAll(IList<string> paths, BakeSettings settings, MeshBuildSettings mesh, float sampleRate,
             Shader shader, string exportRoot, bool normalize)
         {
             var failures = new List<string>();
@@ -33,7 +33,7 @@ namespace GPUAnimBaker.Editor
                     try
                     {
                         var index = i;
-                        BakeOne(path, maps, mesh, sampleRate, shader, exportRoot, normalize, (info, done) =>
+                        BakeOne(path, settings, mesh, sampleRate, shader, exportRoot, normalize, (info, done) =>
                             EditorUtility.DisplayCancelableProgressBar($"GPU Anim Baker: model {index + 1} of {paths.Count}", path + ": " + info,
                                 (index + done) / paths.Count));
                     }
@@ -59,7 +59,7 @@ namespace GPUAnimBaker.Editor
         /// Bakes the model or prefab at <paramref name="path"/> with every Legacy clip and logs what it made; throws
         /// <see cref="BakeException"/> (bad input, nothing written) or OperationCanceledException.
         /// </summary>
-        public static BakeOutcome BakeOne(string path, BakeSettings maps, MeshBuildSettings mesh, float sampleRate, Shader shader,
+        public static BakeOutcome BakeOne(string path, BakeSettings settings, MeshBuildSettings mesh, float sampleRate, Shader shader,
             string exportRoot, bool normalize, ModelSampler.Progress progress)
         {
             if (normalize) ModelNormalizer.Normalize(ModelPathOf(path));
@@ -69,7 +69,7 @@ namespace GPUAnimBaker.Editor
             var job = new BakeJob
             {
                 Source = source,
-                Request = DefaultRequest(source, maps, mesh, sampleRate),
+                Request = DefaultRequest(source, settings, mesh, sampleRate),
                 Shader = shader,
                 ExportFolder = exportRoot == null ? null : Path.Combine(exportRoot, OutputNames.ModelName(path))
             };

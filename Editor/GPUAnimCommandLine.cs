@@ -20,7 +20,8 @@ namespace GPUAnimBaker.Editor
                 var shader = ShaderDefaults.Choose(options.ShaderName);
                 if (shader == null)
                     throw new BakeException(options.ShaderName, $"no shader of this name; pass -gpuanim-shader {ShaderNames.Unlit} or {ShaderNames.UrpUnlit}");
-                var failures = BatchBaker.BakeAll(options.Models, options.Maps, options.Mesh, options.SampleRate, shader,
+                options.Settings.Normals = NormalsRule.Resolve(options.Normals, ShaderDefaults.ReadsNormals(shader));
+                var failures = BatchBaker.BakeAll(options.Models, options.Settings, options.Mesh, options.SampleRate, shader,
                     options.ExportFolder, options.Normalize);
                 code = failures.Count == 0 ? 0 : 1;
                 Debug.Log($"GPU Anim Baker: {options.Models.Count - failures.Count} of {options.Models.Count} model(s) baked");

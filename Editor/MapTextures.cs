@@ -6,8 +6,10 @@ namespace GPUAnimBaker.Editor
     /// <summary>Creates map textures from baked texel data: linear, no mipmaps, clamped, filtered as the layout allows.</summary>
     static class MapTextures
     {
-        static TextureFormat FormatOf(Precision precision) =>
-            precision.TextureFormat() == TextureFormatName.RGBAHalf ? TextureFormat.RGBAHalf : TextureFormat.RGB24;
+        static TextureFormat FormatOf(Precision precision) => FormatOf(MapEncoding.Of(precision));
+
+        static TextureFormat FormatOf(MapEncoding encoding) =>
+            encoding.TextureFormat == TextureFormatName.RGBAHalf ? TextureFormat.RGBAHalf : TextureFormat.RGB24;
 
         /// <summary>
         /// Throws before sampling when this Editor cannot create the maps' format. new Texture2D of a format the
@@ -29,12 +31,13 @@ namespace GPUAnimBaker.Editor
         /// <summary>The map, not readable from scripts (no CPU copy in players) unless <paramref name="keepReadable"/>.</summary>
         public static Texture2D Create(MapSetPlan map, LayoutPlan plan, int file, byte[] texels, bool keepReadable = false)
         {
-            var format = FormatOf(plan.Precision);
-            var texture = new Texture2D(map.Width, map.Height, format, false, true)
+            // The stream the file belongs to decides the format and the filter (a normal texture is RGB24, point).
+            var encoding = map.TextureOfFile(file).Encoding;
+            var texture = new Texture2D(map.Width, map.Height, FormatOf(encoding), false, true)
             {
                 name = System.IO.Path.GetFileNameWithoutExtension(map.Files[file]),
                 wrapMode = TextureWrapMode.Clamp,
-                filterMode = MapSampling.Filter(plan.Precision, plan.RowsPerFrame) == MapFilter.Bilinear
+                filterMode = MapSampling.Filter(encoding, plan.RowsPerFrame) == MapFilter.Bilinear
                     ? FilterMode.Bilinear
                     : FilterMode.Point
             };

@@ -34,10 +34,10 @@ namespace GPUAnimBaker.Editor
             if (job.ExportFolder != null && !OutputNames.IsOutsideAssets(ProjectRoot, job.ExportFolder))
                 throw new BakeException(job.ExportFolder, "the validation export goes outside Assets/ (Unity would import it); choose another folder");
 
-            MapTextures.RequireSupported(facts.AssetPath, request.Maps.Precision, job.ExportFolder != null);
-            var sampled = ModelSampler.Sample(job.Source, plan, request.Maps, progress);
+            MapTextures.RequireSupported(facts.AssetPath, request.Settings.Precision, job.ExportFolder != null);
+            var sampled = ModelSampler.Sample(job.Source, plan, request.Settings, progress);
             var result = Baker.Bake(sampled.Input);
-            var baked = MeshBuilder.Build(facts.AssetPath, sampled.Parts, sampled.Input.Clips[0].Frames[0], result.Bounds, request.Mesh);
+            var baked = MeshBuilder.Build(facts.AssetPath, sampled.Parts, sampled.Input.Clips[0].Positions[0], result.Bounds, request.Mesh);
             // The export first: it refuses a folder that is not a bundle before any asset is written.
             if (job.ExportFolder != null) BundleWriter.Write(job.ExportFolder, sampled.Input, result, MapTextures.EncodePng);
 

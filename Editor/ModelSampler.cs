@@ -52,6 +52,8 @@ namespace GPUAnimBaker.Editor
                 sampled.Input.Settings.MaxHeight = settings.MaxHeight;
                 sampled.Input.Settings.SampleRate = plan.SampleRate;
                 sampled.Input.Settings.RootMotion = settings.RootMotion;
+                sampled.Input.Settings.Normals = settings.Normals;
+                var withNormals = settings.NormalEncoding != null;
                 sampled.Input.Source.Tool = SourceTool;
                 sampled.Input.Source.Input = source.Facts.AssetPath;
 
@@ -65,7 +67,7 @@ namespace GPUAnimBaker.Editor
                 var travelBone = settings.RootMotion == RootMotion.InPlace ? TravelBone(renderers) : null;
                 var vertexCount = source.Facts.VertexCount;
                 long total = 0, done = 0;
-                foreach (var frames in plan.Frames) total += frames.Frames;
+                foreach (var frames in plan.FramePlans) total += frames.FrameCount;
 
                 for (var c = 0; c < plan.Clips.Count; c++)
                 {
@@ -77,7 +79,7 @@ namespace GPUAnimBaker.Editor
                     root.position = Vector3.zero;
                     root.rotation = Quaternion.identity;
                     root.localScale = restScale;
-                    var frames = plan.Frames[c];
+                    var frames = plan.FramePlans[c];
                     var clip = new ClipFrames { Name = choice.Name, Length = frames.Length, Loop = frames.Loop };
                     animation.Stop();
                     state.enabled = true;
@@ -91,9 +93,9 @@ namespace GPUAnimBaker.Editor
                         travelStart = BonePosition(animation, state, 0f, root, travelBone);
                         travelEnd = BonePosition(animation, state, frames.Length, root, travelBone);
                     }
-                    for (var f = 0; f < frames.Frames; f++)
+                    for (var f = 0; f < frames.FrameCount; f++)
                     {
-                        if (progress($"{choice.Name}: frame {f + 1} of {frames.Frames}", (float)done++ / total))
+                        if (progress($"{choice.Name}: frame {f + 1} of {frames.FrameCount}", (float)done++ / total))
                             throw new OperationCanceledException("the bake was cancelled; nothing was written");
                         state.time = frames.TimeOf(f);
                         animation.Sample();
@@ -102,6 +104,7 @@ namespace GPUAnimBaker.Editor
                             out travelX, out travelZ);
                         var untravel = Matrix4x4.TRS(new Vector3(-travelX, 0f, -travelZ), Quaternion.identity, Vector3.one);
                         var xyz = new float[3 * vertexCount];
+                        var normals = withNormals ? new float[3 * vertexCount] : null;
                         var at = 0;
                         foreach (var renderer in renderers)
                         {
@@ -110,10 +113,12 @@ namespace GPUAnimBaker.Editor
                                 throw new BakeException(renderer.name, "BakeMesh gave another vertex count than the mesh has; re-import the model");
                             var toRoot = settings.RootMotion == RootMotion.BakedIn ? rest : root.worldToLocalMatrix;
                             var matrix = untravel * ToRoot(toRoot, renderer.transform);
+                            if (withNormals) AppendNormals(baked, matrix, normals, at, renderer.name);
                             at = AppendPositions(baked, matrix, xyz, at);
                             if (c == 0 && f == 0) sampled.Parts.Add(ReadPart(renderer, baked, matrix, source.Materials));
                         }
-                        clip.Frames.Add(xyz);
+                        clip.Positions.Add(xyz);
+                        if (withNormals) clip.Normals.Add(normals);
                         clip.FrameSources.Add($"{source.Facts.AssetPath} clip '{choice.Name}' frame {f}");
                     }
                     state.enabled = false;
@@ -164,6 +169,21 @@ namespace GPUAnimBaker.Editor
             foreach (AnimationState state in animation)
                 if (state.clip != null && state.clip.name == clipName) return state;
             return null;
+        }
+
+        /// <summary>BakeMesh's skinned normals, in root space, from <paramref name="at"/> (the renderer's first vertex) on.</summary>
+        static void AppendNormals(Mesh mesh, Matrix4x4 matrix, float[] normals, int at, string renderer)
+        {
+            var source = mesh.normals;
+            if (source.Length != mesh.vertexCount)
+                throw new BakeException(renderer, "the mesh has no normals to bake; set the model's Normals import setting to Import or Calculate, or bake without normals");
+            foreach (var normal in source)
+            {
+                var n = matrix.MultiplyVector(normal).normalized;
+                normals[at++] = n.x;
+                normals[at++] = n.y;
+                normals[at++] = n.z;
+            }
         }
 
         static int AppendPositions(Mesh mesh, Matrix4x4 matrix, float[] xyz, int at)

@@ -139,6 +139,37 @@ float3 GPUAnimDecodePosition(float3 stored, float3 storedLow, float4 samplerPara
     return stored * samplerScale.xyz + samplerParams.xyz;
 }
 
+// A normal stored as oct24 (bundle-format.md, "Normal encodings"): the fetched texel (0..1 per
+// channel) back to its bytes, the two 12-bit octahedral codes, and the unit normal.
+float3 GPUAnimDecodeNormalOct24(float3 stored)
+{
+    float3 bytes = floor(stored * 255.0 + 0.5);
+    float highG = floor(bytes.y / 16.0);
+    float2 codes = float2(bytes.x * 16.0 + highG, (bytes.y - highG * 16.0) * 256.0 + bytes.z);
+    float2 p = codes * (2.0 / 4095.0) - 1.0;
+    float3 n = float3(p, 1.0 - abs(p.x) - abs(p.y));
+    float fold = max(-n.z, 0.0);
+    // The lower half folds over the diagonals; sign(0) counts as +1, as the encoder has it.
+    n.x += p.x >= 0.0 ? -fold : fold;
+    n.y += p.y >= 0.0 ? -fold : fold;
+    return normalize(n);
+}
+
+// Normal of a vertex between two frames, in model space: two exact fetches of the normal map
+// (point-sampled: the packed codes do not interpolate), each decoded, then blended and
+// renormalized. Two opposite normals (a 180-degree turn within one frame) keep the first.
+float3 GPUAnimSampleNormal(GPUANIM_MAP_PARAM(normalMap), SamplerState pointSampler, float4 texelSize, float vertexId,
+    GPUAnimFrames frames, float4 clip)
+{
+    float2 uv0 = GPUAnimTexelUV(vertexId, frames.frame0, 0.0, clip, texelSize);
+    float2 uv1 = GPUAnimTexelUV(vertexId, frames.frame1, 0.0, clip, texelSize);
+    float3 n0 = GPUAnimDecodeNormalOct24(normalMap.SampleLevel(pointSampler, uv0, 0.0).rgb);
+    float3 n1 = GPUAnimDecodeNormalOct24(normalMap.SampleLevel(pointSampler, uv1, 0.0).rgb);
+    float3 n = GPUAnimLerp(n0, n1, frames.weight);
+    float length2 = dot(n, n);
+    return length2 > 1e-12 ? n * rsqrt(length2) : n0;
+}
+
 // Whether one bilinear fetch can blend the two frames: adjacent rows of one clip in one
 // 8-bit map (the baker filters exactly those maps bilinearly; rgb24x2's split bytes do not
 // interpolate, and half maps are point-sampled).
@@ -249,6 +280,37 @@ float3 GPUAnimPoseAt(GPUANIM_MAPS_PARAMS, float4 texelSize, float vertexId, floa
         samplerParams, samplerScale, precision, hardwareBlend);
 }
 
+// Normal of a vertex for a playback at a play time (as GPUAnimPoseAt for positions).
+float3 GPUAnimNormalAt(GPUANIM_MAP_PARAM(normalMap), SamplerState pointSampler, float4 texelSize, float vertexId,
+    float playTime, GPUAnimPlayback playback, int playMode)
+{
+    float clipTime = GPUAnimClipTime(playTime, playback.length, playMode);
+    GPUAnimFrames frames = GPUAnimFramesAt(clipTime, playback.length, playback.clip);
+    return GPUAnimSampleNormal(normalMap, pointSampler, texelSize, vertexId, frames, playback.clip);
+}
+
+// What one vertex shows at clock time `now`: its afterimage copy (the play time it shows, its
+// alpha and offset), the play time in the clip cross-faded from, and the cross-fade weight of
+// the clip playing (1: no cross-fade).
+struct GPUAnimMoment
+{
+    GPUAnimCopy copy;
+    float fromTime;
+    float weight;
+};
+
+GPUAnimMoment GPUAnimMomentAt(float2 uv3, float now, GPUAnimPlayback to, GPUAnimPlayback from, float4 fade,
+    float4 afterimage, float3 offsetStep, int displayMode)
+{
+    GPUAnimMoment moment;
+    float playTime = GPUAnimPlayTime(now, to.time);
+    moment.copy = GPUAnimAfterimage(uv3.y, afterimage.x, playTime, afterimage.y, afterimage.z, offsetStep, displayMode);
+    moment.weight = fade.w > 0.0 ? saturate((now - fade.z) / fade.w) : 1.0;
+    // The copy keeps its delay in the clip it fades from.
+    moment.fromTime = GPUAnimPlayTime(now, from.time) + (moment.copy.time - playTime);
+    return moment;
+}
+
 // The whole decode of one vertex. uv3 = (vertex id, copy index) from the mesh's UV3.
 // `to` is the clip playing; `from` the clip it cross-fades from, weighted out over
 // fade.zw = (cross-fade start time, duration); fade.xy = (fade-in, fade-out) seconds.
@@ -257,23 +319,61 @@ GPUAnimVertex GPUAnimAnimate(GPUANIM_MAPS_PARAMS, float4 texelSize, float2 uv3, 
     GPUAnimPlayback to, GPUAnimPlayback from, float4 fade, float4 samplerParams, float4 samplerScale,
     float4 afterimage, float3 offsetStep, bool hardwareBlend, int playMode, int displayMode, int precision)
 {
-    float playTime = GPUAnimPlayTime(now, to.time);
-    GPUAnimCopy copy = GPUAnimAfterimage(uv3.y, afterimage.x, playTime, afterimage.y, afterimage.z, offsetStep, displayMode);
-    float3 position = GPUAnimPoseAt(GPUANIM_MAPS_ARGS, texelSize, uv3.x, copy.time, to,
+    GPUAnimMoment moment = GPUAnimMomentAt(uv3, now, to, from, fade, afterimage, offsetStep, displayMode);
+    float3 position = GPUAnimPoseAt(GPUANIM_MAPS_ARGS, texelSize, uv3.x, moment.copy.time, to,
         samplerParams, samplerScale, hardwareBlend, playMode, precision);
-    float weight = fade.w > 0.0 ? saturate((now - fade.z) / fade.w) : 1.0;
-    if (weight < 1.0)
+    if (moment.weight < 1.0)
     {
-        // The copy keeps its delay in the clip it fades from.
-        float fromTime = GPUAnimPlayTime(now, from.time) + (copy.time - playTime);
-        float3 fromPosition = GPUAnimPoseAt(GPUANIM_MAPS_ARGS, texelSize, uv3.x, fromTime, from,
+        float3 fromPosition = GPUAnimPoseAt(GPUANIM_MAPS_ARGS, texelSize, uv3.x, moment.fromTime, from,
             samplerParams, samplerScale, hardwareBlend, playMode, precision);
-        position = GPUAnimLerp(fromPosition, position, weight);
+        position = GPUAnimLerp(fromPosition, position, moment.weight);
     }
     GPUAnimVertex result;
-    result.positionOS = position + copy.offset;
-    result.alpha = copy.alpha * GPUAnimFadeAlpha(now, to.time.x, to.time.w, fade.x, fade.y);
+    result.positionOS = position + moment.copy.offset;
+    result.alpha = moment.copy.alpha * GPUAnimFadeAlpha(now, to.time.x, to.time.w, fade.x, fade.y);
     return result;
+}
+
+// The model-space normal of the same vertex at the same moment (a cross-fade blends the two
+// clips' normals and renormalizes). The normal map shares the positions' texel address.
+float3 GPUAnimAnimateNormal(GPUANIM_MAP_PARAM(normalMap), SamplerState pointSampler, float4 texelSize, float2 uv3,
+    float now, GPUAnimPlayback to, GPUAnimPlayback from, float4 fade, float4 afterimage, float3 offsetStep,
+    int playMode, int displayMode)
+{
+    GPUAnimMoment moment = GPUAnimMomentAt(uv3, now, to, from, fade, afterimage, offsetStep, displayMode);
+    float3 normal = GPUAnimNormalAt(normalMap, pointSampler, texelSize, uv3.x, moment.copy.time, to, playMode);
+    if (moment.weight < 1.0)
+    {
+        float3 fromNormal = GPUAnimNormalAt(normalMap, pointSampler, texelSize, uv3.x, moment.fromTime, from, playMode);
+        float3 n = GPUAnimLerp(fromNormal, normal, moment.weight);
+        normal = dot(n, n) > 1e-12 ? normalize(n) : normal;
+    }
+    return normal;
+}
+
+// A tangent for normal mapping with an animated normal: the bind-pose tangent turned by the
+// shortest rotation that takes the bind-pose normal to the animated one (Rodrigues' formula for
+// the rotation about bindNormal x normal), then made orthogonal to the animated normal. The
+// skinning's twist about the normal is not in a normal, so it is lost: the tangent frame keeps
+// the bind pose's turn about the normal. A bind normal opposite the animated one, or a missing
+// bind normal or tangent, falls back to the bind tangent (or any axis) projected on the
+// animated normal's plane. All three are model-space; the result is a unit vector.
+float3 GPUAnimRotateTangent(float3 bindNormal, float3 normal, float3 bindTangent)
+{
+    float3 axis = cross(bindNormal, normal);
+    float c = dot(bindNormal, normal);
+    float3 tangent = bindTangent;
+    if (c > -0.999 && dot(bindNormal, bindNormal) > 0.25)
+        tangent = bindTangent * c + cross(axis, bindTangent) + axis * (dot(axis, bindTangent) / (1.0 + c));
+    tangent -= normal * dot(normal, tangent);
+    float length2 = dot(tangent, tangent);
+    if (length2 < 1e-8)
+    {
+        float3 other = abs(normal.x) < 0.9 ? float3(1.0, 0.0, 0.0) : float3(0.0, 1.0, 0.0);
+        tangent = other - normal * dot(normal, other);
+        length2 = dot(tangent, tangent);
+    }
+    return tangent * rsqrt(length2);
 }
 
 #endif // GPUANIMBAKER_DECODE_HLSL

@@ -13,7 +13,13 @@ namespace GPUAnimBaker
         public bool Loop;
 
         /// <summary>One array per frame, vertexCount positions of 3 floats each, in model space.</summary>
-        public readonly List<float[]> Frames = new List<float[]>();
+        public readonly List<float[]> Positions = new List<float[]>();
+
+        /// <summary>
+        /// When the bake stores normals: one array per frame, vertexCount normals of 3 floats each, in the
+        /// positions' space (they need not be unit length, but none may be zero). Empty otherwise.
+        /// </summary>
+        public readonly List<float[]> Normals = new List<float[]>();
 
         /// <summary>Optional: what each frame came from (a file, an asset), used in error messages.</summary>
         public readonly List<string> FrameSources = new List<string>();
@@ -53,6 +59,15 @@ namespace GPUAnimBaker
 
         /// <summary>Bake coordinates the far-vertex rule (<see cref="FarVertices"/>) refuses, on purpose.</summary>
         public bool AllowFarVertices;
+
+        /// <summary>
+        /// The encoding of the normal stream (a <see cref="MapEncoding"/> name, <c>oct24</c>), or null to store
+        /// no normals. Every clip then needs <see cref="ClipFrames.Normals"/>.
+        /// </summary>
+        public string Normals;
+
+        /// <summary>The normal stream's encoding, or null (<see cref="Normals"/>).</summary>
+        public MapEncoding NormalEncoding => string.IsNullOrEmpty(Normals) ? null : MapEncoding.Named(Normals);
     }
 
     /// <summary>Who made a bundle: written to the manifest's <c>source</c>.</summary>

@@ -11,7 +11,7 @@ namespace GPUAnimBaker
         public readonly List<ClipChoice> Clips = new List<ClipChoice>();
 
         /// <summary>Frames and timing of each included clip.</summary>
-        public readonly List<FramePlan> Frames = new List<FramePlan>();
+        public readonly List<FramePlan> FramePlans = new List<FramePlan>();
 
         public LayoutPlan Layout;
         public bool Uses32BitIndices;

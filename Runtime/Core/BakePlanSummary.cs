@@ -21,20 +21,24 @@ namespace GPUAnimBaker
             text.AppendLine("Clips:");
             for (var i = 0; i < plan.Clips.Count; i++)
             {
-                var frames = plan.Frames[i];
+                var frames = plan.FramePlans[i];
                 text.AppendLine(string.Format(CultureInfo.InvariantCulture, "  {0}: {1} frames, {2:0.###} s, {3}",
-                    plan.Clips[i].Name, frames.Frames, frames.Length, frames.Loop ? "loop" : "once"));
+                    plan.Clips[i].Name, frames.FrameCount, frames.Length, frames.Loop ? "loop" : "once"));
             }
             text.AppendLine(SkinningRule.Describe(request.Model.SkinQualities));
-            text.AppendLine(request.Maps.RootMotion == RootMotion.InPlace
+            text.AppendLine(request.Settings.RootMotion == RootMotion.InPlace
                 ? "Root motion: removed (the root's motion, and the root bone's travel), the clips play in place (move the instances yourself)"
                 : "Root motion: baked into the vertices (the bounds hold the whole path)");
+            text.AppendLine(NormalsRule.Describe(request.Settings.Normals));
             text.AppendLine("Maps:");
-            var filter = MapSampling.Filter(layout.Precision, layout.RowsPerFrame) == MapFilter.Bilinear ? "bilinear" : "point";
-            var perTexel = MapEncoding.Of(layout.Precision).StoredBytesPerTexel;
             foreach (var map in layout.Maps)
-                text.AppendLine($"  {map.Name}: {map.Width} x {map.Height}, {Count(map.Files.Length, "texture", "textures")}, " +
-                                $"{Bytes((long)map.Width * map.Height * perTexel * map.Files.Length)}, {filter}");
+                foreach (var texture in map.Textures)
+                {
+                    var filter = MapSampling.Filter(texture.Encoding, layout.RowsPerFrame) == MapFilter.Bilinear ? "bilinear" : "point";
+                    text.AppendLine($"  {texture.Name}: {map.Width} x {map.Height}, {Count(texture.Files.Length, "texture", "textures")}, " +
+                                    $"{Bytes((long)map.Width * map.Height * texture.Encoding.StoredBytesPerTexel * texture.Files.Length)}, {filter}" +
+                                    (texture.Stream == StreamKind.Normal ? ", normals" : ""));
+                }
             var meshBytes = MeshBytes(request, plan);
             text.AppendLine($"Mesh: {(long)layout.VertexCount * mesh.Copies} vertices, keeps {MeshChannelNames.Describe(mesh.Keep)} " +
                             $"(uv3 = vertex id, copy), about {Bytes(meshBytes)}");

@@ -6,7 +6,7 @@ namespace GPUAnimBaker
     public sealed class BakeRequest
     {
         public ModelFacts Model = new ModelFacts();
-        public BakeSettings Maps = new BakeSettings();
+        public BakeSettings Settings = new BakeSettings();
         public MeshBuildSettings Mesh = new MeshBuildSettings();
 
         /// <summary>
@@ -34,7 +34,7 @@ namespace GPUAnimBaker
                 var subject = $"clip '{clip.Name}' of {asset}";
                 try
                 {
-                    plan.Frames.Add(FramePlanner.Plan(clip.Length, clip.FrameRate, clip.Loop, clip.SampleRate));
+                    plan.FramePlans.Add(FramePlanner.Plan(clip.Length, clip.FrameRate, clip.Loop, clip.SampleRate));
                 }
                 catch (BakeException e)
                 {
@@ -50,17 +50,18 @@ namespace GPUAnimBaker
             for (var i = 0; i < plan.Clips.Count; i++)
             {
                 names.Add(plan.Clips[i].Name);
-                frames.Add(plan.Frames[i].Frames);
+                frames.Add(plan.FramePlans[i].FrameCount);
             }
             try
             {
-                plan.Layout = LayoutPlan.Create(plan.ModelName, Maps.Precision, Maps.Layout, Model.VertexCount, Maps.MaxWidth, Maps.MaxHeight, names, frames);
+                plan.Layout = LayoutPlan.Create(plan.ModelName, Settings.Precision, Settings.Layout, Model.VertexCount, Settings.MaxWidth, Settings.MaxHeight, names, frames,
+                    Settings.NormalEncoding);
             }
             catch (BakeException e)
             {
                 throw new BakeException(asset, (e.Subject != null && e.Subject != plan.ModelName ? e.Subject + ": " : "") + e.Message);
             }
-            plan.Outputs = OutputNames.Plan(asset, plan.Layout, Mesh.Copies, Model.Materials);
+            plan.Outputs = OutputNames.All(asset, plan.Layout, Mesh.Copies, Model.Materials);
             plan.SampleRate = CommonSampleRate(plan.Clips);
             return plan;
         }

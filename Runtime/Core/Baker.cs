@@ -1,3 +1,4 @@
+using System;
 using System.Collections.Generic;
 
 namespace GPUAnimBaker
@@ -25,14 +26,15 @@ namespace GPUAnimBaker
             foreach (var clip in input.Clips)
             {
                 names.Add(clip.Name);
-                frames.Add(clip.Frames.Count);
+                frames.Add(clip.Positions.Count);
             }
             var settings = input.Settings;
-            var plan = LayoutPlan.Create(input.Name, settings.Precision, settings.Layout, vertexCount, settings.MaxWidth, settings.MaxHeight, names, frames);
+            var plan = LayoutPlan.Create(input.Name, settings.Precision, settings.Layout, vertexCount, settings.MaxWidth, settings.MaxHeight, names, frames,
+                settings.NormalEncoding);
 
             var bounds = Bounds3.Empty;
             foreach (var clip in input.Clips)
-                foreach (var frame in clip.Frames)
+                foreach (var frame in clip.Positions)
                     bounds.Encapsulate(frame);
             for (var axis = 0; axis < 3; axis++)
                 if (settings.Precision != Precision.Half && bounds.Size(axis) > float.MaxValue)
@@ -43,13 +45,24 @@ namespace GPUAnimBaker
 
             var encoder = new PositionEncoder(settings.Precision, samplerParams);
             var maps = new byte[plan.Maps.Length][][];
-            for (var m = 0; m < maps.Length; m++) maps[m] = encoder.CreateMaps(plan.Maps[m].Width, plan.Maps[m].Height);
+            for (var m = 0; m < maps.Length; m++)
+            {
+                var map = plan.Maps[m];
+                maps[m] = new byte[map.Files.Length][];
+                foreach (var texture in map.Textures)
+                    for (var f = 0; f < texture.Files.Length; f++)
+                        maps[m][texture.FirstFile + f] = new byte[map.Width * map.Height * texture.Encoding.StoredBytesPerTexel];
+            }
             for (var c = 0; c < input.Clips.Count; c++)
             {
                 var placement = plan.Clips[c];
                 var clip = input.Clips[c];
-                for (var f = 0; f < clip.Frames.Count; f++)
-                    encoder.EncodeFrame(clip.Frames[f], f, placement, plan.Width, maps[placement.Map]);
+                var normals = plan.Normals != null ? plan.Maps[placement.Map].Texture(StreamKind.Normal) : null;
+                for (var f = 0; f < clip.Positions.Count; f++)
+                {
+                    encoder.EncodeFrame(clip.Positions[f], f, placement, plan.Width, maps[placement.Map]);
+                    if (normals != null) NormalEncoder.EncodeFrame(clip.Normals[f], f, placement, plan.Width, maps[placement.Map][normals.FirstFile]);
+                }
             }
             return new BakeResult { Plan = plan, SamplerParams = samplerParams, Bounds = bounds, Maps = maps };
         }
@@ -62,15 +75,22 @@ namespace GPUAnimBaker
             if (input.Clips.Count == 0) throw new BakeException(model, "no clip to bake; include at least one clip");
             var vertexCount = -1;
             string firstSource = null;
+            var normals = input.Settings.NormalEncoding;
+            if (!string.IsNullOrEmpty(input.Settings.Normals) && (normals == null || normals.Stream != StreamKind.Normal))
+                throw new BakeException(model, $"'{input.Settings.Normals}' is not a normal encoding; use {LayoutPlan.NormalEncodingNames}, or bake without normals");
+            if (normals == null)
+                foreach (var clip in input.Clips)
+                    if (clip.Normals.Count > 0)
+                        throw new BakeException($"clip '{clip.Name}'", "has normals but the bake stores none; choose a normal encoding, or leave the normals out");
             foreach (var clip in input.Clips)
             {
                 var subject = $"clip '{clip.Name}'";
                 if (float.IsNaN(clip.Length) || float.IsInfinity(clip.Length) || clip.Length <= 0f)
                     throw new BakeException(subject, $"the clip is {clip.Length} s long; give it a length greater than 0 (a zero-length clip has nothing to play)");
-                if (clip.Frames.Count == 0) throw new BakeException(subject, "the clip has no frames");
-                for (var f = 0; f < clip.Frames.Count; f++)
+                if (clip.Positions.Count == 0) throw new BakeException(subject, "the clip has no frames");
+                for (var f = 0; f < clip.Positions.Count; f++)
                 {
-                    var frame = clip.Frames[f];
+                    var frame = clip.Positions[f];
                     if (frame == null || frame.Length == 0 || frame.Length % 3 != 0)
                         throw new BakeException(clip.SourceOf(f), "the frame has no positions, or a count that is not a multiple of 3");
                     var count = frame.Length / 3;
@@ -84,10 +104,35 @@ namespace GPUAnimBaker
                             $"has {count} vertices but {firstSource} has {vertexCount}; every frame of every clip must have the same vertices in the same order");
                     CheckCoordinates(input.Settings.Precision, frame, clip.SourceOf(f));
                 }
-                if (!input.Settings.AllowFarVertices && FarVertices.TryFind(clip.Frames, out var far))
+                if (normals != null) CheckNormals(clip, vertexCount);
+                if (!input.Settings.AllowFarVertices && FarVertices.TryFind(clip.Positions, out var far))
                     throw new BakeException(clip.SourceOf(far.Frame), FarMessage(far));
             }
             return vertexCount;
+        }
+
+        /// <summary>One normal per vertex of every frame, each finite and of non-zero length.</summary>
+        static void CheckNormals(ClipFrames clip, int vertexCount)
+        {
+            if (clip.Normals.Count != clip.Positions.Count)
+                throw new BakeException($"clip '{clip.Name}'",
+                    $"has normals for {clip.Normals.Count} of its {clip.Positions.Count} frames; give every frame its normals, or bake without normals");
+            for (var f = 0; f < clip.Normals.Count; f++)
+            {
+                var normals = clip.Normals[f];
+                if (normals == null || normals.Length != 3 * vertexCount)
+                    throw new BakeException(clip.SourceOf(f),
+                        $"has {(normals == null ? 0 : normals.Length / 3)} normals for {vertexCount} vertices; give every vertex its normal, in vertex order");
+                for (var v = 0; v < vertexCount; v++)
+                {
+                    double x = normals[3 * v], y = normals[3 * v + 1], z = normals[3 * v + 2];
+                    var length = Math.Sqrt(x * x + y * y + z * z);
+                    if (double.IsNaN(length) || double.IsInfinity(length))
+                        throw new BakeException(clip.SourceOf(f), $"normal {v} is not finite ({x}, {y}, {z}); fix the mesh's normals");
+                    if (length == 0.0)
+                        throw new BakeException(clip.SourceOf(f), $"normal {v} has zero length; fix the mesh's normals");
+                }
+            }
         }
 
         static string FarMessage(FarVertex far)

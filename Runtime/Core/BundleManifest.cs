@@ -4,7 +4,11 @@ namespace GPUAnimBaker
     public static class BundleManifest
     {
         public const string Format = "gpuanim-bundle";
-        public const int FormatVersion = 1;
+        /// <summary>The version this baker writes: 2, with streams (positions, and normals when baked).</summary>
+        public const int FormatVersion = 2;
+
+        /// <summary>The versions whose files a re-bake recognises as an earlier bundle's.</summary>
+        public static readonly string[] ReadVersions = { "1", "2" };
         public const string FileName = "manifest.json";
 
         public static string ToJson(BakeInput input, BakeResult result)
@@ -16,8 +20,11 @@ namespace GPUAnimBaker
                 .Value("format", Format)
                 .Value("formatVersion", FormatVersion)
                 .Value("name", input.Name)
-                .Value("vertexCount", plan.VertexCount)
-                .Value("precision", plan.Precision.ToName())
+                .Value("vertexCount", plan.VertexCount);
+            json.BeginArray("streams");
+            foreach (var texture in plan.Maps[0].Textures)
+                json.BeginObject().Value("semantic", StreamName(texture.Stream)).Value("encoding", texture.Encoding.Name).EndObject();
+            json.EndArray()
                 .Value("layout", plan.Layout.ToName())
                 .BeginObject("samplerParams")
                 .Values("offset", p.OffsetX, p.OffsetY, p.OffsetZ)
@@ -32,12 +39,17 @@ namespace GPUAnimBaker
             foreach (var map in plan.Maps)
             {
                 json.BeginObject()
-                    .Value("name", map.Name)
                     .Value("width", map.Width)
                     .Value("height", map.Height)
-                    .Value("textureFormat", plan.Precision.TextureFormat().ToString())
-                    .Values("files", map.Files)
-                    .EndObject();
+                    .BeginArray("textures");
+                foreach (var texture in map.Textures)
+                    json.BeginObject()
+                        .Value("stream", StreamName(texture.Stream))
+                        .Value("name", texture.Name)
+                        .Value("textureFormat", texture.Encoding.TextureFormat.ToString())
+                        .Values("files", texture.Files)
+                        .EndObject();
+                json.EndArray().EndObject();
             }
             json.EndArray();
 
@@ -50,7 +62,7 @@ namespace GPUAnimBaker
                     .Value("name", clip.Name)
                     .Value("map", placement.Map)
                     .Value("firstRow", placement.FirstRow)
-                    .Value("frames", placement.Frames)
+                    .Value("frames", placement.FrameCount)
                     .Value("rowsPerFrame", placement.RowsPerFrame)
                     .Value("length", clip.Length)
                     .Value("loop", clip.Loop)
@@ -69,6 +81,30 @@ namespace GPUAnimBaker
             if (input.Settings.AllowFarVertices) json.Value("allowFarVertices", true);
             json.EndObject();
             return json.EndObject() + "\n";
+        }
+
+        /// <summary>A stream's <c>semantic</c> in the manifest.</summary>
+        public static string StreamName(StreamKind stream) => stream == StreamKind.Normal ? "normal" : "position";
+
+        /// <summary>
+        /// The file lists of a manifest's map entry: version 1's <c>files</c>, or each of version 2's
+        /// <c>textures[].files</c>; null when the entry has neither.
+        /// </summary>
+        public static System.Collections.Generic.List<JsonValue> FileLists(JsonValue map)
+        {
+            if (map == null || map.Kind != JsonKind.Object) return null;
+            var lists = new System.Collections.Generic.List<JsonValue>();
+            var files = map["files"];
+            if (files != null && files.Kind == JsonKind.Array) lists.Add(files);
+            var textures = map["textures"];
+            if (textures != null && textures.Kind == JsonKind.Array)
+                foreach (var texture in textures.Items)
+                {
+                    var list = texture.Kind == JsonKind.Object ? texture["files"] : null;
+                    if (list == null || list.Kind != JsonKind.Array) return null;
+                    lists.Add(list);
+                }
+            return lists.Count == 0 ? null : lists;
         }
     }
 }

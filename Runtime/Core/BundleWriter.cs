@@ -80,7 +80,7 @@ namespace GPUAnimBaker
             var files = new List<string>();
             foreach (var map in result.Plan.Maps) files.AddRange(map.Files);
             foreach (var clip in input.Clips)
-                for (var f = 0; f < clip.Frames.Count; f++)
+                for (var f = 0; f < clip.Positions.Count; f++)
                     files.Add(FileNames.ReferenceFolder(clip.Name) + "/" + FileNames.ReferenceFrame(f));
             files.Add(BundleManifest.FileName);
             return files;
@@ -183,7 +183,7 @@ namespace GPUAnimBaker
             if (format == null || format.Kind != JsonKind.String || format.Text != BundleManifest.Format)
                 throw new BakeException(manifestPath, $"does not name the bundle format (\"format\": \"{BundleManifest.Format}\"), so the folder is not an earlier bundle; {untouched}");
             var version = manifest["formatVersion"];
-            if (version == null || !version.IsIntegerText || version.Text != BundleManifest.FormatVersion.ToString())
+            if (version == null || !version.IsIntegerText || Array.IndexOf(BundleManifest.ReadVersions, version.Text) < 0)
                 throw new BakeException(manifestPath, $"is a bundle of another format version ({(version == null ? "none" : version.Describe())}; this bake writes " +
                                                       $"{BundleManifest.FormatVersion}), so the bake does not know which files are its own; {untouched}");
             owned.Add(BundleManifest.FileName);
@@ -193,10 +193,11 @@ namespace GPUAnimBaker
                 throw new BakeException(manifestPath, $"lists no 'maps' or 'clips', so the bake cannot tell the bundle's files; {untouched}");
             foreach (var map in maps.Items)
             {
-                var files = map.Kind == JsonKind.Object ? map["files"] : null;
-                if (files == null || files.Kind != JsonKind.Array)
+                var lists = BundleManifest.FileLists(map);
+                if (lists == null)
                     throw new BakeException(manifestPath, $"has a map with no 'files' list (line {map.Line}); {untouched}");
-                foreach (var file in files.Items) owned.Add(OwnedPath(file, manifestPath, untouched));
+                foreach (var files in lists)
+                    foreach (var file in files.Items) owned.Add(OwnedPath(file, manifestPath, untouched));
             }
             foreach (var clip in clips.Items)
             {
@@ -228,26 +229,28 @@ namespace GPUAnimBaker
             for (var m = 0; m < plan.Maps.Length; m++)
             {
                 var map = plan.Maps[m];
-                for (var f = 0; f < map.Files.Length; f++)
-                {
-                    var path = Path.Combine(dir, map.Files[f]);
-                    if (plan.Precision.TextureFormat() == TextureFormatName.RGBAHalf)
-                        using (var stream = File.Create(path))
-                            NpyWriter.WriteHalfMap(stream, map.Width, map.Height, result.Maps[m][f]);
-                    else
-                        File.WriteAllBytes(path, encodePng(map.Width, map.Height, result.Maps[m][f]));
-                }
+                foreach (var texture in map.Textures)
+                    for (var f = 0; f < texture.Files.Length; f++)
+                    {
+                        var path = Path.Combine(dir, texture.Files[f]);
+                        var texels = result.Maps[m][texture.FirstFile + f];
+                        if (texture.Encoding.TextureFormat == TextureFormatName.RGBAHalf)
+                            using (var stream = File.Create(path))
+                                NpyWriter.WriteHalfMap(stream, map.Width, map.Height, texels);
+                        else
+                            File.WriteAllBytes(path, encodePng(map.Width, map.Height, texels));
+                    }
             }
             for (var c = 0; c < input.Clips.Count; c++)
             {
                 var clip = input.Clips[c];
                 var folder = Path.Combine(dir, FileNames.ReferenceFolder(clip.Name));
                 Directory.CreateDirectory(folder);
-                for (var f = 0; f < clip.Frames.Count; f++)
+                for (var f = 0; f < clip.Positions.Count; f++)
                 {
                     var path = Path.Combine(folder, FileNames.ReferenceFrame(f));
                     if (writeReference != null) writeReference(c, f, path);
-                    else ObjWriter.WritePositions(path, clip.Frames[f]);
+                    else ObjWriter.WriteFrame(path, clip.Positions[f], plan.Normals != null ? clip.Normals[f] : null);
                 }
             }
             // Last: a staging folder with a manifest is complete.
@@ -345,7 +348,8 @@ namespace GPUAnimBaker
             var files = new List<string>();
             var manifest = JsonReader.Parse(File.ReadAllBytes(manifestPath));
             foreach (var map in manifest["maps"].Items)
-                foreach (var file in map["files"].Items) files.Add(file.Text);
+                foreach (var list in BundleManifest.FileLists(map))
+                    foreach (var file in list.Items) files.Add(file.Text);
             foreach (var clip in manifest["clips"].Items)
             {
                 var count = int.Parse(clip["frames"].Text);

@@ -14,6 +14,7 @@ namespace GPUAnimBaker
             "  -gpuanim-model Assets/Path/Model.fbx    a model or prefab to bake; repeat for several\n" +
             "  -gpuanim-root-motion in-place|baked-in  in-place: root motion and root scale removed, move the instances yourself (default in-place)\n" +
             "  -gpuanim-precision rgb24|rgb24-axis|rgb24x2|half   (default rgb24)\n" +
+            "  -gpuanim-normals auto|on|off            store the animated normals (oct24); auto: when the shader is lit (default auto)\n" +
             "  -gpuanim-layout per-clip|atlas          (default per-clip)\n" +
             "  -gpuanim-max-width N                    (default 2048)\n" +
             "  -gpuanim-max-height N                   tallest map; an atlas continues in another map set beyond it (default 4096)\n" +
@@ -36,7 +37,13 @@ namespace GPUAnimBaker
         const string Subject = "command line";
 
         public readonly List<string> Models = new List<string>();
-        public readonly BakeSettings Maps = new BakeSettings();
+        /// <summary>Whether to store normals; resolved against the shader (<see cref="NormalsRule.Resolve"/>) into <see cref="Settings"/>.</summary>
+        public NormalsChoice Normals = NormalsChoice.Auto;
+
+        /// <summary>The <c>-gpuanim-normals</c> values, in <see cref="NormalsChoice"/> order.</summary>
+        public static readonly string[] NormalsChoiceNames = { "auto", "on", "off" };
+
+        public readonly BakeSettings Settings = new BakeSettings();
         public readonly MeshBuildSettings Mesh = new MeshBuildSettings();
         public float SampleRate;
         public bool Normalize;
@@ -59,7 +66,7 @@ namespace GPUAnimBaker
                 {
                     case "-gpuanim-normalize": options.Normalize = true; continue;
                     case "-gpuanim-16bit-only": options.Mesh.Allow32BitIndices = false; continue;
-                    case "-gpuanim-allow-far-vertices": options.Maps.AllowFarVertices = true; continue;
+                    case "-gpuanim-allow-far-vertices": options.Settings.AllowFarVertices = true; continue;
                     case "-gpuanim-keep-readable": options.Mesh.KeepReadable = true; continue;
                 }
                 if (i + 1 >= args.Count || args[i + 1].StartsWith(Prefix))
@@ -74,21 +81,27 @@ namespace GPUAnimBaker
                         var motion = System.Array.IndexOf(RootMotionNames, value);
                         if (motion < 0)
                             throw new BakeException(Subject, $"unknown root motion '{value}'; use one of {string.Join(" | ", RootMotionNames)}");
-                        options.Maps.RootMotion = (RootMotion)motion;
+                        options.Settings.RootMotion = (RootMotion)motion;
+                        break;
+                    case "-gpuanim-normals":
+                        var normals = System.Array.IndexOf(NormalsChoiceNames, value);
+                        if (normals < 0)
+                            throw new BakeException(Subject, $"unknown normals choice '{value}'; use one of {string.Join(" | ", NormalsChoiceNames)}");
+                        options.Normals = (NormalsChoice)normals;
                         break;
                     case "-gpuanim-precision":
-                        if (!PrecisionNames.TryParse(value, out options.Maps.Precision))
+                        if (!PrecisionNames.TryParse(value, out options.Settings.Precision))
                             throw new BakeException(Subject, $"unknown precision '{value}'; use one of {PrecisionNames.AllNames}");
                         break;
                     case "-gpuanim-layout":
-                        if (!LayoutNames.TryParse(value, out options.Maps.Layout))
+                        if (!LayoutNames.TryParse(value, out options.Settings.Layout))
                             throw new BakeException(Subject, $"unknown layout '{value}'; use one of {LayoutNames.AllNames}");
                         break;
                     case "-gpuanim-max-width":
-                        options.Maps.MaxWidth = Int(name, value);
+                        options.Settings.MaxWidth = Int(name, value);
                         break;
                     case "-gpuanim-max-height":
-                        options.Maps.MaxHeight = Int(name, value);
+                        options.Settings.MaxHeight = Int(name, value);
                         break;
                     case "-gpuanim-copies":
                         options.Mesh.Copies = Int(name, value);

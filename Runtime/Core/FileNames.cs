@@ -65,15 +65,22 @@ namespace GPUAnimBaker
         /// (<c>model_Atlas2_AnimMap_MODE</c>, <c>Atlas3</c>, ... for the map sets an atlas continues in past the max height).
         /// </summary>
         public static string MapName(string model, string clipOrNull, Precision precision, string atlasPart = null) =>
-            Sanitize(model) + "_" + (clipOrNull == null ? "Atlas" + atlasPart : Sanitize(clipOrNull)) + "_AnimMap_" +
-            precision.ToFileToken();
+            TextureName(model, clipOrNull, MapEncoding.Of(precision), atlasPart);
 
-        /// <summary>The files of a map set in a bundle: one, or high then low bytes for rgb24x2.</summary>
-        public static string[] MapFiles(string mapName, Precision precision)
-        {
-            var encoding = MapEncoding.Of(precision);
-            return System.Array.ConvertAll(encoding.FileSuffixes, suffix => mapName + suffix + encoding.FileExtension);
-        }
+        /// <summary>
+        /// The texture name of a stream: <c>..._AnimMap_MODE</c> for positions (the seed's name), <c>..._NormalMap_MODE</c>
+        /// for normals, for example <c>Fox_Atlas_NormalMap_Oct24</c>.
+        /// </summary>
+        public static string TextureName(string model, string clipOrNull, MapEncoding encoding, string atlasPart = null) =>
+            Sanitize(model) + "_" + (clipOrNull == null ? "Atlas" + atlasPart : Sanitize(clipOrNull)) +
+            (encoding.Stream == StreamKind.Normal ? "_NormalMap_" : "_AnimMap_") + encoding.FileToken;
+
+        /// <summary>The files of a map set's position texture in a bundle: one, or high then low bytes for rgb24x2.</summary>
+        public static string[] MapFiles(string mapName, Precision precision) => TextureFiles(mapName, MapEncoding.Of(precision));
+
+        /// <summary>The files of one stream's texture in a bundle.</summary>
+        public static string[] TextureFiles(string textureName, MapEncoding encoding) =>
+            System.Array.ConvertAll(encoding.FileSuffixes, suffix => textureName + suffix + encoding.FileExtension);
 
         /// <summary>Bundle folder of a clip's reference frames.</summary>
         public static string ReferenceFolder(string clip) => "reference/" + Sanitize(clip);

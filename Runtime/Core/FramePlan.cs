@@ -6,7 +6,7 @@ namespace GPUAnimBaker
     public readonly struct FramePlan
     {
         /// <summary>Number of frames (rows per vertex) the clip takes in the map.</summary>
-        public readonly int Frames;
+        public readonly int FrameCount;
 
         /// <summary>Clip length in seconds.</summary>
         public readonly float Length;
@@ -16,7 +16,7 @@ namespace GPUAnimBaker
 
         public FramePlan(int frames, float length, bool loop)
         {
-            Frames = frames;
+            FrameCount = frames;
             Length = length;
             Loop = loop;
         }
@@ -26,18 +26,18 @@ namespace GPUAnimBaker
         {
             get
             {
-                if (Loop) return Length / Frames;
-                return Frames > 1 ? Length / (Frames - 1) : 0f;
+                if (Loop) return Length / FrameCount;
+                return FrameCount > 1 ? Length / (FrameCount - 1) : 0f;
             }
         }
 
         /// <summary>Clip time of frame <paramref name="frame"/> in seconds.</summary>
         public float TimeOf(int frame)
         {
-            if (frame < 0 || frame >= Frames) throw new ArgumentOutOfRangeException(nameof(frame));
+            if (frame < 0 || frame >= FrameCount) throw new ArgumentOutOfRangeException(nameof(frame));
             // The last frame of a non-looping clip is exactly its length, free of rounding.
-            if (!Loop && frame == Frames - 1) return Length;
-            return (float)((double)frame * Length / (Loop ? Frames : Math.Max(1, Frames - 1)));
+            if (!Loop && frame == FrameCount - 1) return Length;
+            return (float)((double)frame * Length / (Loop ? FrameCount : Math.Max(1, FrameCount - 1)));
         }
     }
 

@@ -33,14 +33,14 @@ namespace GPUAnimBaker
         /// The name of a folder. Lower case, because the scope matches folders case-insensitively while
         /// dependency names are compared exactly.
         /// </summary>
-        public static string FolderName(string folder) => Prefix + "folder/" + OutputNames.Normalize(folder).ToLowerInvariant();
+        public static string FolderName(string folder) => Prefix + "folder/" + OutputNames.ToAssetPath(folder).ToLowerInvariant();
 
         /// <summary>The names the model at <paramref name="assetPath"/> (GUID <paramref name="guid"/>) depends on.</summary>
         public static List<string> NamesOf(string assetPath, string guid)
         {
             var names = new List<string>();
             if (!string.IsNullOrEmpty(guid)) names.Add(MarkName(guid));
-            var path = OutputNames.Normalize(assetPath);
+            var path = OutputNames.ToAssetPath(assetPath);
             for (var slash = path.IndexOf('/'); slash > 0; slash = path.IndexOf('/', slash + 1))
                 names.Add(FolderName(path.Substring(0, slash)));
             return names;
@@ -61,9 +61,9 @@ namespace GPUAnimBaker
             {
                 var other = new HashSet<string>(Registered(pair[0]), StringComparer.Ordinal);
                 foreach (var folder in pair[1].Folders)
-                    if (OutputNames.Normalize(folder).Length > 0 && !other.Contains(FolderName(folder)) &&
+                    if (OutputNames.ToAssetPath(folder).Length > 0 && !other.Contains(FolderName(folder)) &&
                         !changes.Folders.Exists(f => FolderName(f) == FolderName(folder)))
-                        changes.Folders.Add(OutputNames.Normalize(folder));
+                        changes.Folders.Add(OutputNames.ToAssetPath(folder));
                 foreach (var guid in pair[1].MarkedModels)
                     if (!string.IsNullOrEmpty(guid) && !other.Contains(MarkName(guid)) && !changes.MarkedModels.Contains(guid))
                         changes.MarkedModels.Add(guid);
@@ -78,7 +78,7 @@ namespace GPUAnimBaker
             foreach (var guid in scope.MarkedModels)
                 if (!string.IsNullOrEmpty(guid)) names.Add(MarkName(guid));
             foreach (var folder in scope.Folders)
-                if (OutputNames.Normalize(folder).Length > 0) names.Add(FolderName(folder));
+                if (OutputNames.ToAssetPath(folder).Length > 0) names.Add(FolderName(folder));
             return new List<string>(names);
         }
     }

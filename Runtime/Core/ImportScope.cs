@@ -21,10 +21,10 @@ namespace GPUAnimBaker
         public bool Covers(string assetPath, string guid)
         {
             if (!string.IsNullOrEmpty(guid) && MarkedModels.Contains(guid)) return true;
-            var path = OutputNames.Normalize(assetPath);
+            var path = OutputNames.ToAssetPath(assetPath);
             foreach (var folder in Folders)
             {
-                var f = OutputNames.Normalize(folder);
+                var f = OutputNames.ToAssetPath(folder);
                 if (f.Length > 0 && path.StartsWith(f + "/", StringComparison.OrdinalIgnoreCase)) return true;
             }
             return false;
@@ -33,17 +33,17 @@ namespace GPUAnimBaker
         /// <summary>Adds a folder; false when it is already covered. Throws for a folder outside Assets.</summary>
         public bool AddFolder(string folder)
         {
-            var f = OutputNames.Normalize(folder);
+            var f = OutputNames.ToAssetPath(folder);
             if (f != "Assets" && !OutputNames.IsUnderAssets(f))
                 throw new BakeException(folder, "is not a folder of Assets/; import rules apply to models in Assets/ (packages are read-only)");
             foreach (var existing in Folders)
-                if (string.Equals(OutputNames.Normalize(existing), f, StringComparison.OrdinalIgnoreCase)) return false;
+                if (string.Equals(OutputNames.ToAssetPath(existing), f, StringComparison.OrdinalIgnoreCase)) return false;
             Folders.Add(f);
             return true;
         }
 
         public bool RemoveFolder(string folder) =>
-            Folders.RemoveAll(f => string.Equals(OutputNames.Normalize(f), OutputNames.Normalize(folder), StringComparison.OrdinalIgnoreCase)) > 0;
+            Folders.RemoveAll(f => string.Equals(OutputNames.ToAssetPath(f), OutputNames.ToAssetPath(folder), StringComparison.OrdinalIgnoreCase)) > 0;
 
         /// <summary>Marks one model (by GUID); false when it already was.</summary>
         public bool Mark(string guid)

@@ -3,14 +3,44 @@ using System.Collections.Generic;
 
 namespace GPUAnimBaker
 {
-    /// <summary>One map set: its size and the clips it holds.</summary>
+    /// <summary>The texture(s) of one stream in a map set.</summary>
+    public sealed class MapTexturePlan
+    {
+        public StreamKind Stream;
+        public MapEncoding Encoding;
+
+        /// <summary>The texture (asset) name, without extension.</summary>
+        public string Name;
+
+        /// <summary>Its files in a bundle: one, or high then low bytes for rgb24x2.</summary>
+        public string[] Files;
+
+        /// <summary>Where its files start in the map set's <see cref="MapSetPlan.Files"/>.</summary>
+        public int FirstFile;
+    }
+
+    /// <summary>One map set: its size, the clips it holds and the textures of every stream, which share one texel address.</summary>
     public sealed class MapSetPlan
     {
+        /// <summary>The position texture's name.</summary>
         public string Name;
         public int Width;
         public int Height;
+
+        /// <summary>One entry per stream: the positions first, then the normals when the bake stores them.</summary>
+        public MapTexturePlan[] Textures;
+
+        /// <summary>Every file of every stream, in <see cref="Textures"/> order (the encoders' buffer order).</summary>
         public string[] Files;
+
         public readonly List<int> Clips = new List<int>();
+
+        /// <summary>The texture whose files include file <paramref name="file"/> of <see cref="Files"/>.</summary>
+        public MapTexturePlan TextureOfFile(int file) =>
+            Array.Find(Textures, t => file >= t.FirstFile && file < t.FirstFile + t.Files.Length);
+
+        /// <summary>The texture of <paramref name="stream"/>, or null when the bake does not store it.</summary>
+        public MapTexturePlan Texture(StreamKind stream) => Array.Find(Textures, t => t.Stream == stream);
     }
 
     /// <summary>Where a clip's frames are: which map set, from which row.</summary>
@@ -18,14 +48,14 @@ namespace GPUAnimBaker
     {
         public readonly int Map;
         public readonly int FirstRow;
-        public readonly int Frames;
+        public readonly int FrameCount;
         public readonly int RowsPerFrame;
 
         public ClipPlacement(int map, int firstRow, int frames, int rowsPerFrame)
         {
             Map = map;
             FirstRow = firstRow;
-            Frames = frames;
+            FrameCount = frames;
             RowsPerFrame = rowsPerFrame;
         }
 
@@ -63,19 +93,24 @@ namespace GPUAnimBaker
         public MapSetPlan[] Maps { get; private set; }
         public ClipPlacement[] Clips { get; private set; }
 
+        /// <summary>The normal stream's encoding, or null when the bake stores no normals.</summary>
+        public MapEncoding Normals { get; private set; }
+
         /// <summary>Bytes the maps take as stored (3 per RGB24 texel, 8 per RGBAHalf texel; no mipmaps).</summary>
-        public long TextureBytes => MapBytes(MapEncoding.Of(Precision).StoredBytesPerTexel);
+        public long TextureBytes => MapBytes(e => e.StoredBytesPerTexel);
 
         /// <summary>
         /// Bytes the maps take on most GPUs, which have no 3-byte format and expand RGB24 to RGBA32
         /// when the texture loads (Unity's TextureFormat.RGB24 notes it): 4 per RGB24 texel.
         /// </summary>
-        public long GpuTextureBytes => MapBytes(MapEncoding.Of(Precision).GpuBytesPerTexel);
+        public long GpuTextureBytes => MapBytes(e => e.GpuBytesPerTexel);
 
-        long MapBytes(int perTexel)
+        long MapBytes(Func<MapEncoding, int> perTexel)
         {
             long total = 0;
-            foreach (var map in Maps) total += (long)map.Width * map.Height * perTexel * map.Files.Length;
+            foreach (var map in Maps)
+                foreach (var texture in map.Textures)
+                    total += (long)map.Width * map.Height * perTexel(texture.Encoding) * texture.Files.Length;
             return total;
         }
 
@@ -86,8 +121,10 @@ namespace GPUAnimBaker
         /// starts the next one (<c>Atlas2</c>, <c>Atlas3</c>, ...); a clip taller on its own is refused.
         /// </summary>
         public static LayoutPlan Create(string modelName, Precision precision, Layout layout, int vertexCount,
-            int maxWidth, int maxHeight, IList<string> clipNames, IList<int> clipFrames)
+            int maxWidth, int maxHeight, IList<string> clipNames, IList<int> clipFrames, MapEncoding normals = null)
         {
+            if (normals != null && normals.Stream != StreamKind.Normal)
+                throw new BakeException(modelName, $"'{normals.Name}' is not a normal encoding; use one of {NormalEncodingNames}");
             if (vertexCount < 1) throw new BakeException(modelName, "the mesh has no vertices");
             if (maxWidth < 1 || maxWidth > MaxTextureSize)
                 throw new BakeException(modelName, $"max width {maxWidth} is out of range; use 1 to {MaxTextureSize} (default {DefaultMaxWidth})");
@@ -107,7 +144,8 @@ namespace GPUAnimBaker
                 MaxWidth = maxWidth,
                 MaxHeight = maxHeight,
                 Width = width,
-                RowsPerFrame = rowsPerFrame
+                RowsPerFrame = rowsPerFrame,
+                Normals = normals
             };
 
             var maps = new List<MapSetPlan>();
@@ -129,13 +167,13 @@ namespace GPUAnimBaker
                     if (atlas == null || atlas.Height + rows > maxHeight)
                     {
                         var part = maps.Count == 0 ? null : (maps.Count + 1).ToString(System.Globalization.CultureInfo.InvariantCulture);
-                        maps.Add(atlas = NewMap(modelName, null, precision, width, part));
+                        maps.Add(atlas = NewMap(modelName, null, precision, normals, width, part));
                     }
                     map = atlas;
                 }
                 else
                 {
-                    map = NewMap(modelName, clipNames[i], precision, width, null);
+                    map = NewMap(modelName, clipNames[i], precision, normals, width, null);
                     maps.Add(map);
                 }
                 clips[i] = new ClipPlacement(maps.IndexOf(map), map.Height, clipFrames[i], rowsPerFrame);
@@ -147,13 +185,25 @@ namespace GPUAnimBaker
             return plan;
         }
 
-        static MapSetPlan NewMap(string model, string clip, Precision precision, int width, string atlasPart)
+        static MapSetPlan NewMap(string model, string clip, Precision precision, MapEncoding normals, int width, string atlasPart)
         {
-            var name = FileNames.MapName(model, clip, precision, atlasPart);
-            var files = FileNames.MapFiles(name, precision);
-            foreach (var file in files) FileNames.RequireShortEnough(file, clip ?? model);
-            return new MapSetPlan { Name = name, Width = width, Files = files };
+            var textures = new List<MapTexturePlan> { NewTexture(model, clip, MapEncoding.Of(precision), atlasPart, 0) };
+            if (normals != null) textures.Add(NewTexture(model, clip, normals, atlasPart, textures[0].Files.Length));
+            var files = new List<string>();
+            foreach (var texture in textures) files.AddRange(texture.Files);
+            return new MapSetPlan { Name = textures[0].Name, Width = width, Textures = textures.ToArray(), Files = files.ToArray() };
         }
+
+        static MapTexturePlan NewTexture(string model, string clip, MapEncoding encoding, string atlasPart, int firstFile)
+        {
+            var name = FileNames.TextureName(model, clip, encoding, atlasPart);
+            var files = FileNames.TextureFiles(name, encoding);
+            foreach (var file in files) FileNames.RequireShortEnough(file, clip ?? model);
+            return new MapTexturePlan { Stream = encoding.Stream, Encoding = encoding, Name = name, Files = files, FirstFile = firstFile };
+        }
+
+        /// <summary>The names of the normal encodings, for messages.</summary>
+        public static string NormalEncodingNames => string.Join(" | ", Array.ConvertAll(MapEncoding.For(StreamKind.Normal), e => e.Name));
 
         static void RequireUniqueNames(string model, IList<string> clipNames)
         {

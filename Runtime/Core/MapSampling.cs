@@ -17,7 +17,10 @@ namespace GPUAnimBaker
         /// encoding filters (<see cref="MapEncoding.Filterable"/>: the high and low bytes of rgb24x2 do
         /// not interpolate, nor do half floats exactly enough on every GPU).
         /// </summary>
-        public static MapFilter Filter(Precision precision, int rowsPerFrame) =>
-            rowsPerFrame == 1 && MapEncoding.Of(precision).Filterable ? MapFilter.Bilinear : MapFilter.Point;
+        public static MapFilter Filter(Precision precision, int rowsPerFrame) => Filter(MapEncoding.Of(precision), rowsPerFrame);
+
+        /// <summary>The filter of a texture of <paramref name="encoding"/>, as <see cref="Filter(Precision, int)"/> decides it.</summary>
+        public static MapFilter Filter(MapEncoding encoding, int rowsPerFrame) =>
+            rowsPerFrame == 1 && encoding.Filterable ? MapFilter.Bilinear : MapFilter.Point;
     }
 }

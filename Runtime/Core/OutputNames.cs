@@ -11,7 +11,7 @@ namespace GPUAnimBaker
     public static class OutputNames
     {
         /// <summary>Model name of a source asset: its file name without extension, made file-safe.</summary>
-        public static string ModelName(string sourcePath) => FileNames.Sanitize(StripExtension(FileName(Normalize(sourcePath))));
+        public static string ModelName(string sourcePath) => FileNames.Sanitize(StripExtension(FileName(ToAssetPath(sourcePath))));
 
         /// <summary>
         /// The output folder of <paramref name="sourcePath"/>: next to it, named after it
@@ -20,7 +20,7 @@ namespace GPUAnimBaker
         /// </summary>
         public static string Folder(string sourcePath)
         {
-            var path = Normalize(sourcePath);
+            var path = ToAssetPath(sourcePath);
             if (!IsUnderAssets(path))
                 throw new BakeException(sourcePath,
                     "is not under Assets/, and a bake writes next to its source; packages are read-only. " +
@@ -46,7 +46,7 @@ namespace GPUAnimBaker
         /// Every asset of a bake, in write order: maps, mesh, materials, data, prefab. Material names
         /// that would collide (ignoring case) get a number: <c>Body</c>, <c>Body_2</c>.
         /// </summary>
-        public static List<OutputAsset> Plan(string sourcePath, LayoutPlan layout, int copies, IList<string> materialNames)
+        public static List<OutputAsset> All(string sourcePath, LayoutPlan layout, int copies, IList<string> materialNames)
         {
             var folder = Folder(sourcePath);
             var model = ModelName(sourcePath);
@@ -79,11 +79,11 @@ namespace GPUAnimBaker
         }
 
         /// <summary>Forward slashes, no trailing slash.</summary>
-        public static string Normalize(string path) => (path ?? "").Replace('\\', '/').TrimEnd('/');
+        public static string ToAssetPath(string path) => (path ?? "").Replace('\\', '/').TrimEnd('/');
 
         public static bool IsUnderAssets(string path)
         {
-            var p = Normalize(path);
+            var p = ToAssetPath(path);
             return p.StartsWith("Assets/", StringComparison.Ordinal) && p.Length > "Assets/".Length;
         }
 
@@ -93,8 +93,8 @@ namespace GPUAnimBaker
         /// </summary>
         public static bool IsOutsideAssets(string projectRoot, string path)
         {
-            var assets = Normalize(System.IO.Path.GetFullPath(System.IO.Path.Combine(projectRoot, "Assets")));
-            var full = Normalize(System.IO.Path.GetFullPath(path));
+            var assets = ToAssetPath(System.IO.Path.GetFullPath(System.IO.Path.Combine(projectRoot, "Assets")));
+            var full = ToAssetPath(System.IO.Path.GetFullPath(path));
             return !(string.Equals(full, assets, StringComparison.OrdinalIgnoreCase) ||
                      full.StartsWith(assets + "/", StringComparison.OrdinalIgnoreCase));
         }

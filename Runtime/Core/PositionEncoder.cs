@@ -33,7 +33,7 @@ namespace GPUAnimBaker
         /// <summary>Stored integer (0..levels) of coordinate <paramref name="value"/> on an axis: round to nearest, halves up.</summary>
         public int Quantize(int axis, double value)
         {
-            var q = Math.Floor(samplerParams.Normalize(axis, value) * levels + 0.5);
+            var q = Math.Floor(samplerParams.ToStored(axis, value) * levels + 0.5);
             return q > levels ? levels : (int)q;
         }
 

@@ -62,7 +62,7 @@ namespace GPUAnimBaker
         }
 
         /// <summary>Stored value in 0..1 for coordinate <paramref name="value"/> on an axis; 0 where the scale is 0.</summary>
-        public double Normalize(int axis, double value)
+        public double ToStored(int axis, double value)
         {
             var scale = Scale(axis);
             if (scale <= 0f) return 0.0;

@@ -47,6 +47,12 @@ namespace GPUAnimBaker
 
         /// <summary>Per instance: (start time, time offset, speed, length) of the clip cross-faded from.</summary>
         public const string AnimTimeFrom = "_AnimTimeFrom";
+
+        /// <summary>Shaders that light with the baked normals: the map set's normal texture. A shader that declares it reads normals, so a bake for it stores them (<see cref="NormalsRule.Resolve"/>).</summary>
+        public const string AnimNormalMap = "_AnimNormalMap";
+
+        /// <summary>The properties only shaders that read baked normals have (the unlit ones lack them).</summary>
+        public static readonly string[] NormalsOnly = { AnimNormalMap };
     }
 
     /// <summary>Shader keywords a bake decides (the inspector sets the others).</summary>

@@ -15,7 +15,7 @@ namespace GPUAnimBaker.Tests
             request.Model.Materials.Add("Fox_Material");
             request.Model.Clips.Add(new ClipChoice { Name = "Run", Length = 1.1583333f, FrameRate = 60f, Loop = true });
             request.Model.Clips.Add(new ClipChoice { Name = "Die", Length = 2f, FrameRate = 60f });
-            request.Maps.Layout = Layout.Atlas;
+            request.Settings.Layout = Layout.Atlas;
             return request;
         }
 
@@ -34,6 +34,20 @@ namespace GPUAnimBaker.Tests
             StringAssert.Contains("on the GPU maps 1.3 MiB (most GPUs store RGB24 as 4 bytes a texel)", text);
             StringAssert.Contains("Assets/Fox/Fox_Atlas_AnimMap_RGB24.asset", text);
             StringAssert.Contains("Assets/Fox/Fox_GPUAnim.prefab", text);
+        }
+
+        [Test]
+        public void Describe_WithNormals_ShowsTheNormalTextureItsMemoryAndItsAsset()
+        {
+            var request = Request();
+            request.Settings.Normals = "oct24";
+            var plan = request.Plan();
+            var text = BakePlanSummary.Describe(request, plan);
+            StringAssert.Contains("Fox_Atlas_AnimMap_RGB24: 1728 x 192, 1 texture, 972.0 KiB, bilinear", text);
+            StringAssert.Contains("Fox_Atlas_NormalMap_Oct24: 1728 x 192, 1 texture, 972.0 KiB, point, normals", text);
+            StringAssert.Contains("Memory: maps 1.9 MiB", text);
+            StringAssert.Contains("on the GPU maps 2.5 MiB", text);
+            StringAssert.Contains("Assets/Fox/Fox_Atlas_NormalMap_Oct24.asset", text);
         }
 
         [Test]

@@ -25,8 +25,8 @@ namespace GPUAnimBaker.Tests
             var plan = Fox().Plan();
             Assert.AreEqual("Fox", plan.ModelName);
             Assert.AreEqual(2, plan.Clips.Count);
-            Assert.AreEqual(32, plan.Frames[0].Frames);
-            Assert.AreEqual(64, plan.Frames[1].Frames);
+            Assert.AreEqual(32, plan.FramePlans[0].FrameCount);
+            Assert.AreEqual(64, plan.FramePlans[1].FrameCount);
             Assert.AreEqual(2, plan.Layout.Maps.Length);
             Assert.IsFalse(plan.Uses32BitIndices);
             Assert.AreEqual("Assets/Models/Fox/Fox_Run_AnimMap_RGB24.asset", plan.Outputs[0].Path);
@@ -49,7 +49,7 @@ namespace GPUAnimBaker.Tests
             var request = Fox();
             foreach (var clip in request.Model.Clips) clip.SampleRate = 60f;
             var plan = request.Plan();
-            Assert.AreEqual(64, plan.Frames[0].Frames);
+            Assert.AreEqual(64, plan.FramePlans[0].FrameCount);
             Assert.AreEqual(60f, plan.SampleRate);
             request.Model.Clips[1].SampleRate = 0f;
             Assert.AreEqual(0f, request.Plan().SampleRate);
@@ -122,8 +122,8 @@ namespace GPUAnimBaker.Tests
         public void Plan_MapTooTall_NamesTheAssetAndTheClip()
         {
             var request = Fox();
-            request.Maps.Layout = Layout.Atlas;
-            request.Maps.MaxWidth = 16;
+            request.Settings.Layout = Layout.Atlas;
+            request.Settings.MaxWidth = 16;
             foreach (var clip in request.Model.Clips) clip.SampleRate = 1000f;
             var e = Assert.Throws<BakeException>(() => request.Plan());
             Assert.AreEqual("Assets/Models/Fox.fbx", e.Subject);

@@ -8,18 +8,21 @@ namespace GPUAnimBaker.Tests
 {
     public class BundleManifestTests
     {
-        static string BakeJson(Precision precision, Layout layout)
+        static string BakeJson(Precision precision, Layout layout, bool normals = false)
         {
             var input = new BakeInput { Name = "Fox \"v2\"" };
             input.Settings.Precision = precision;
+            if (normals) input.Settings.Normals = "oct24";
             input.Settings.Layout = layout;
             input.Settings.MaxWidth = 2;
             input.Source.Input = "fox.job.json";
             foreach (var name in new[] { "Run", "Walk" })
             {
                 var clip = new ClipFrames { Name = name, Length = 1.1583333f, Loop = name == "Run" };
-                clip.Frames.Add(new[] { 0f, 1f, 2f, 3f, 4f, 5f, 6f, 7f, 8f });
-                clip.Frames.Add(new[] { 1f, 1f, 2f, 3f, 4f, 5f, 6f, 7f, 8.5f });
+                clip.Positions.Add(new[] { 0f, 1f, 2f, 3f, 4f, 5f, 6f, 7f, 8f });
+                clip.Positions.Add(new[] { 1f, 1f, 2f, 3f, 4f, 5f, 6f, 7f, 8.5f });
+                if (normals)
+                    for (var f = 0; f < 2; f++) clip.Normals.Add(new[] { 0f, 0f, 1f, 0f, 1f, 0f, 1f, 0f, 0f });
                 input.Clips.Add(clip);
             }
             return BundleManifest.ToJson(input, Baker.Bake(input));
@@ -30,17 +33,24 @@ namespace GPUAnimBaker.Tests
         {
             var json = BakeJson(Precision.Rgb24x2, Layout.Atlas);
             StringAssert.Contains("\"format\": \"gpuanim-bundle\"", json);
-            StringAssert.Contains("\"formatVersion\": 1", json);
+            StringAssert.Contains("\"formatVersion\": 2", json);
             StringAssert.Contains("\"name\": \"Fox \\\"v2\\\"\"", json);
             StringAssert.Contains("\"vertexCount\": 3", json);
-            StringAssert.Contains("\"precision\": \"rgb24x2\"", json);
+            var streams = JsonReader.Parse(Encoding.UTF8.GetBytes(json))["streams"].Items;
+            Assert.AreEqual(1, streams.Count);
+            Assert.AreEqual("position", streams[0]["semantic"].Text);
+            Assert.AreEqual("rgb24x2", streams[0]["encoding"].Text);
+            StringAssert.DoesNotContain("\"precision\"", json, "version 2 names the position encoding in streams");
             StringAssert.Contains("\"layout\": \"atlas\"", json);
             StringAssert.Contains("\"offset\": [0, 1, 2]", json);
             StringAssert.Contains("\"scale\": [6, 6, 6.5]", json);
             StringAssert.Contains("\"width\": 2", json);
             StringAssert.Contains("\"height\": 8", json);
+            StringAssert.Contains("\"stream\": \"position\"", json);
+            StringAssert.Contains("\"name\": \"Fox__v2__Atlas_AnimMap_RGB24x2\"", json);
             StringAssert.Contains("\"textureFormat\": \"RGB24\"", json);
             StringAssert.Contains("\"files\": [\"Fox__v2__Atlas_AnimMap_RGB24x2_Hi.png\", \"Fox__v2__Atlas_AnimMap_RGB24x2_Lo.png\"]", json);
+            StringAssert.DoesNotContain("\"normal\"", json);
             StringAssert.Contains("\"firstRow\": 4", json);
             StringAssert.Contains("\"rowsPerFrame\": 2", json);
             StringAssert.Contains("\"length\": 1.1583333", json);
@@ -48,6 +58,26 @@ namespace GPUAnimBaker.Tests
             StringAssert.Contains("\"reference\": \"reference/Walk\"", json);
             StringAssert.Contains("\"input\": \"fox.job.json\"", json);
             StringAssert.Contains("\"maxWidth\": 2", json);
+        }
+
+        [Test]
+        public void ToJson_NormalsAreASecondStreamOfEveryMapSet()
+        {
+            var manifest = JsonReader.Parse(Encoding.UTF8.GetBytes(BakeJson(Precision.Rgb24, Layout.PerClip, normals: true)));
+            var streams = manifest["streams"].Items;
+            Assert.AreEqual(new[] { "position", "normal" }, streams.ConvertAll(x => x["semantic"].Text).ToArray());
+            Assert.AreEqual(new[] { "rgb24", "oct24" }, streams.ConvertAll(x => x["encoding"].Text).ToArray());
+            var maps = manifest["maps"].Items;
+            Assert.AreEqual(2, maps.Count);
+            for (var m = 0; m < 2; m++)
+            {
+                var clip = new[] { "Run", "Walk" }[m];
+                var textures = maps[m]["textures"].Items;
+                Assert.AreEqual(new[] { "position", "normal" }, textures.ConvertAll(x => x["stream"].Text).ToArray());
+                Assert.AreEqual("Fox__v2__" + clip + "_NormalMap_Oct24", textures[1]["name"].Text);
+                Assert.AreEqual("RGB24", textures[1]["textureFormat"].Text);
+                Assert.AreEqual(new[] { "Fox__v2__" + clip + "_NormalMap_Oct24.png" }, textures[1]["files"].Items.ConvertAll(x => x.Text).ToArray());
+            }
         }
 
         [Test]

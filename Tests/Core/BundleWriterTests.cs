@@ -31,8 +31,8 @@ namespace GPUAnimBaker.Tests
             input.Source.Tool = "gpu-anim-baker-unity";
             input.Source.Input = "Assets/Fox.fbx";
             var clip = new ClipFrames { Name = "Run", Length = 1f, Loop = true };
-            clip.Frames.Add(new[] { 0f, 1f, 2f, 3.5f, -4f, 5f });
-            clip.Frames.Add(new[] { 1f, 1f, 2f, 3.25f, -4f, 6f });
+            clip.Positions.Add(new[] { 0f, 1f, 2f, 3.5f, -4f, 5f });
+            clip.Positions.Add(new[] { 1f, 1f, 2f, 3.25f, -4f, 6f });
             input.Clips.Add(clip);
             return input;
         }
@@ -111,7 +111,7 @@ namespace GPUAnimBaker.Tests
         {
             var input = new BakeInput { Name = "Fox" };
             var clip = new ClipFrames { Name = "Run", Length = 1f, Loop = true };
-            for (var f = 0; f < count; f++) clip.Frames.Add(new[] { f, 1f, 2f, 3.5f, -4f, 5f });
+            for (var f = 0; f < count; f++) clip.Positions.Add(new[] { f, 1f, 2f, 3.5f, -4f, 5f });
             input.Clips.Add(clip);
             return input;
         }
@@ -149,12 +149,16 @@ namespace GPUAnimBaker.Tests
         }
 
         [TestCase("{\"note\": \"gpuanim-bundle\"}", "does not name the bundle format")]
-        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 2}", "another format version")]
+        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 3}", "another format version")]
         [TestCase("not json \"gpuanim-bundle\"", "is not JSON (line 1, column 1")]
         [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 1, \"maps\": [{\"files\": [\"../../victim.png\"]}], \"clips\": []}",
             "which is not a path inside the bundle")]
         [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 1, \"maps\": [], \"clips\": [{\"reference\": \"/etc\", \"frames\": 1}]}",
             "which is not a path inside the bundle")]
+        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 2, \"maps\": [{\"textures\": [{\"files\": [\"a.png\"]}, " +
+                  "{\"files\": [\"../../victim.png\"]}]}], \"clips\": []}", "which is not a path inside the bundle")]
+        [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 2, \"maps\": [{\"textures\": [{\"name\": \"a\"}]}], \"clips\": []}",
+            "has a map with no 'files' list")]
         [TestCase("{\"format\": \"gpuanim-bundle\", \"formatVersion\": 1}", "lists no 'maps' or 'clips'")]
         public void Write_FolderWhoseManifestIsNotAnEarlierBundle_IsLeftUntouched(string manifest, string message)
         {

@@ -80,8 +80,8 @@ namespace GPUAnimBaker.Tests
         {
             var input = new BakeInput { Name = "M" };
             var clip = new ClipFrames { Name = "Run", Length = 1f, Loop = true };
-            foreach (var frame in Cube()) clip.Frames.Add(frame);
-            clip.Frames[1][3 * 3 + 1] = 1e30f;
+            foreach (var frame in Cube()) clip.Positions.Add(frame);
+            clip.Positions[1][3 * 3 + 1] = 1e30f;
             clip.FrameSources.Add("frames/Run/0000.obj");
             clip.FrameSources.Add("frames/Run/0001.obj");
             input.Clips.Add(clip);

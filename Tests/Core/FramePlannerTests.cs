@@ -21,7 +21,7 @@ namespace GPUAnimBaker.Tests
         {
             // 30 fps x 1.158 s = 34.7 -> floor 34 -> 32.
             var plan = FramePlanner.Plan(1.158f, 30f, true);
-            Assert.AreEqual(32, plan.Frames);
+            Assert.AreEqual(32, plan.FrameCount);
             Assert.That(plan.FrameDuration, Is.EqualTo(1.158f / 32).Within(1e-7));
         }
 
@@ -29,7 +29,7 @@ namespace GPUAnimBaker.Tests
         public void Plan_Loop_SamplesHalfOpenRange()
         {
             var plan = FramePlanner.Plan(2f, 4f, true);
-            Assert.AreEqual(8, plan.Frames);
+            Assert.AreEqual(8, plan.FrameCount);
             Assert.AreEqual(0f, plan.TimeOf(0));
             Assert.That(plan.TimeOf(7), Is.EqualTo(2f * 7 / 8).Within(1e-7));
             Assert.Less(plan.TimeOf(7), plan.Length);
@@ -39,25 +39,25 @@ namespace GPUAnimBaker.Tests
         public void Plan_NonLoop_LastFrameIsExactlyTheLength()
         {
             var plan = FramePlanner.Plan(0.7083333f, 60f, false);
-            Assert.AreEqual(32, plan.Frames); // 42.5 -> 42 -> 32
+            Assert.AreEqual(32, plan.FrameCount); // 42.5 -> 42 -> 32
             Assert.AreEqual(0f, plan.TimeOf(0));
-            Assert.AreEqual(plan.Length, plan.TimeOf(plan.Frames - 1));
+            Assert.AreEqual(plan.Length, plan.TimeOf(plan.FrameCount - 1));
             Assert.That(plan.FrameDuration, Is.EqualTo(0.7083333f / 31).Within(1e-7));
         }
 
         [Test]
         public void Plan_SampleRateOverride_ReplacesFrameRate()
         {
-            Assert.AreEqual(128, FramePlanner.Plan(2f, 30f, true, 64f).Frames);
-            Assert.AreEqual(64, FramePlanner.Plan(2f, 30f, true, 0f).Frames);
+            Assert.AreEqual(128, FramePlanner.Plan(2f, 30f, true, 64f).FrameCount);
+            Assert.AreEqual(64, FramePlanner.Plan(2f, 30f, true, 0f).FrameCount);
         }
 
         [Test]
         public void Plan_VeryShortClip_KeepsAtLeastOneOrTwoFrames()
         {
-            Assert.AreEqual(1, FramePlanner.Plan(0.01f, 30f, true).Frames);
+            Assert.AreEqual(1, FramePlanner.Plan(0.01f, 30f, true).FrameCount);
             var still = FramePlanner.Plan(0.01f, 30f, false);
-            Assert.AreEqual(2, still.Frames);
+            Assert.AreEqual(2, still.FrameCount);
             Assert.AreEqual(0.01f, still.TimeOf(1));
         }
 
@@ -81,7 +81,7 @@ namespace GPUAnimBaker.Tests
         public void TimeOf_OutOfRange_Throws()
         {
             var plan = FramePlanner.Plan(1f, 8f, true);
-            Assert.Throws<System.ArgumentOutOfRangeException>(() => plan.TimeOf(plan.Frames));
+            Assert.Throws<System.ArgumentOutOfRangeException>(() => plan.TimeOf(plan.FrameCount));
         }
     }
 }

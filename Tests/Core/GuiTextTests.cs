@@ -89,7 +89,7 @@ namespace GPUAnimBaker.Tests
             var used = new HashSet<string>(Literals(text));
             var options = new HashSet<string>();
             var prefixes = CheckOptions(text, options);
-            CollectionAssert.AreEquivalent(new[] { "bake.layout", "bake.rootMotion" }, prefixes);
+            CollectionAssert.AreEquivalent(new[] { "bake.layout", "bake.normals", "bake.rootMotion" }, prefixes);
             foreach (var key in GuiText.Keys.Where(k => k.StartsWith("bake.", StringComparison.Ordinal) || k.StartsWith("preview.", StringComparison.Ordinal)))
             {
                 var control = key.EndsWith(".tip", StringComparison.Ordinal) ? key.Substring(0, key.Length - 4) : key;
@@ -115,7 +115,9 @@ namespace GPUAnimBaker.Tests
             {
                 CollectionAssert.AllItemsAreUnique(GuiText.Options<Layout>("bake.layout", language));
                 CollectionAssert.AllItemsAreUnique(GuiText.Options<RootMotion>("bake.rootMotion", language));
+                CollectionAssert.AllItemsAreUnique(GuiText.Options<NormalsChoice>("bake.normals", language));
             }
+            Assert.AreEqual(new[] { "自动（Shader 带光照时）", "开", "关" }, GuiText.Options<NormalsChoice>("bake.normals", GuiLanguage.ChineseSimplified));
             Assert.AreEqual(new[] { "原地", "烘焙进顶点" }, GuiText.Options<RootMotion>("bake.rootMotion", GuiLanguage.ChineseSimplified));
         }
 

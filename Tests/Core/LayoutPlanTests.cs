@@ -56,7 +56,7 @@ namespace GPUAnimBaker.Tests
             Assert.AreEqual(250, plan.Width);
             var used = new bool[plan.Width * plan.Maps[0].Height];
             for (var c = 0; c < 2; c++)
-                for (var f = 0; f < plan.Clips[c].Frames; f++)
+                for (var f = 0; f < plan.Clips[c].FrameCount; f++)
                     for (var v = 0; v < 1000; v++)
                     {
                         plan.Clips[c].Texel(v, f, plan.Width, out var x, out var y);

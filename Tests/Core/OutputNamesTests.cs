@@ -28,7 +28,7 @@ namespace GPUAnimBaker.Tests
         [Test]
         public void Plan_NamesCarryPurposeAndSettings()
         {
-            var assets = OutputNames.Plan("Assets/Models/Fox.fbx", Layout(Precision.Rgb24x2, GPUAnimBaker.Layout.PerClip), 3, new[] { "Body", "Eyes" });
+            var assets = OutputNames.All("Assets/Models/Fox.fbx", Layout(Precision.Rgb24x2, GPUAnimBaker.Layout.PerClip), 3, new[] { "Body", "Eyes" });
             var paths = assets.ConvertAll(a => a.Path);
             Assert.AreEqual(new[]
             {
@@ -52,7 +52,7 @@ namespace GPUAnimBaker.Tests
         [Test]
         public void Plan_AtlasOneCopy_OneMapAndAPlainMeshName()
         {
-            var assets = OutputNames.Plan("Assets/Fox.fbx", Layout(Precision.Half, GPUAnimBaker.Layout.Atlas), 1, new[] { "Body" });
+            var assets = OutputNames.All("Assets/Fox.fbx", Layout(Precision.Half, GPUAnimBaker.Layout.Atlas), 1, new[] { "Body" });
             Assert.AreEqual("Assets/Fox/Fox_Atlas_AnimMap_RGBAHalf.asset", assets[0].Path);
             Assert.AreEqual("Assets/Fox/Fox_AnimMesh.asset", assets[1].Path);
         }
@@ -60,8 +60,8 @@ namespace GPUAnimBaker.Tests
         [Test]
         public void Plan_PrefabDataAndMaterialNamesDoNotChangeWithSettings()
         {
-            var a = OutputNames.Plan("Assets/Fox.fbx", Layout(Precision.Rgb24, GPUAnimBaker.Layout.Atlas), 1, new[] { "Body" });
-            var b = OutputNames.Plan("Assets/Fox.fbx", Layout(Precision.Half, GPUAnimBaker.Layout.PerClip), 4, new[] { "Body" });
+            var a = OutputNames.All("Assets/Fox.fbx", Layout(Precision.Rgb24, GPUAnimBaker.Layout.Atlas), 1, new[] { "Body" });
+            var b = OutputNames.All("Assets/Fox.fbx", Layout(Precision.Half, GPUAnimBaker.Layout.PerClip), 4, new[] { "Body" });
             Assert.AreEqual(a[a.Count - 1].Path, b[b.Count - 1].Path);
             Assert.AreEqual(a[a.Count - 2].Path, b[b.Count - 2].Path);
             Assert.AreEqual(a[a.Count - 3].Path, b[b.Count - 3].Path);

@@ -22,8 +22,8 @@ namespace GPUAnimBaker.Tests
             Assert.AreEqual(-1f, p.OffsetX);
             Assert.AreEqual(-1f, p.OffsetY);
             Assert.AreEqual(8.5f, p.OffsetZ);
-            Assert.AreEqual(0.5, p.Normalize(1, 1.0), 1e-12);
-            Assert.AreEqual(0.5, p.Normalize(2, 10.5), 1e-12);
+            Assert.AreEqual(0.5, p.ToStored(1, 1.0), 1e-12);
+            Assert.AreEqual(0.5, p.ToStored(2, 10.5), 1e-12);
         }
 
         [Test]
@@ -44,24 +44,24 @@ namespace GPUAnimBaker.Tests
             // A flat model (y always 5) and one that never moves at all.
             var flat = SamplerParams.PerAxis(BoundsOf(0f, 5f, 0f, 1f, 5f, 2f));
             Assert.AreEqual(0f, flat.ScaleY);
-            Assert.AreEqual(0.0, flat.Normalize(1, 5.0));
-            Assert.AreEqual(5.0, flat.Denormalize(1, flat.Normalize(1, 5.0)));
+            Assert.AreEqual(0.0, flat.ToStored(1, 5.0));
+            Assert.AreEqual(5.0, flat.Denormalize(1, flat.ToStored(1, 5.0)));
 
             var still = SamplerParams.Uniform(BoundsOf(2f, 3f, 4f));
             for (var axis = 0; axis < 3; axis++)
             {
                 Assert.AreEqual(0f, still.Scale(axis));
-                Assert.IsFalse(double.IsNaN(still.Normalize(axis, 3.0)));
+                Assert.IsFalse(double.IsNaN(still.ToStored(axis, 3.0)));
             }
-            Assert.AreEqual(3.0, still.Denormalize(1, still.Normalize(1, 3.0)));
+            Assert.AreEqual(3.0, still.Denormalize(1, still.ToStored(1, 3.0)));
         }
 
         [Test]
         public void Normalize_ClampsOutsideTheBounds()
         {
             var p = SamplerParams.PerAxis(BoundsOf(0f, 0f, 0f, 1f, 1f, 1f));
-            Assert.AreEqual(0.0, p.Normalize(0, -3.0));
-            Assert.AreEqual(1.0, p.Normalize(0, 3.0));
+            Assert.AreEqual(0.0, p.ToStored(0, -3.0));
+            Assert.AreEqual(1.0, p.ToStored(0, 3.0));
         }
 
         [Test]

@@ -55,8 +55,14 @@ namespace GPUAnimBaker.Offline
                 $"1 to {LayoutPlan.MaxTextureSize}: the widest map row; more vertices wrap over several rows"),
             new JobKey("maxHeight", "integer", LayoutPlan.DefaultMaxHeight.ToString(),
                 $"1 to {LayoutPlan.MaxTextureSize}: the tallest map; an atlas continues in another map set beyond it"),
+            new JobKey("normals", "boolean or string", "false",
+                $"true: bake normals from the frames' 'vn' lines, in the default encoding ({DefaultNormals}); or name the encoding: " +
+                LayoutPlan.NormalEncodingNames),
             new JobKey("clips", "array", null, "one or more clips, each an object with the keys below"),
         };
+
+        /// <summary>The normal encoding <c>"normals": true</c> means.</summary>
+        public const string DefaultNormals = NormalsRule.DefaultEncoding;
 
         public static readonly JobKey[] ClipKeys =
         {
@@ -147,6 +153,19 @@ namespace GPUAnimBaker.Offline
                 if (maxWidth != null) job.Settings.MaxWidth = Integer(maxWidth, "maxWidth", 1, LayoutPlan.MaxTextureSize, LayoutPlan.DefaultMaxWidth);
                 var maxHeight = root["maxHeight"];
                 if (maxHeight != null) job.Settings.MaxHeight = Integer(maxHeight, "maxHeight", 1, LayoutPlan.MaxTextureSize, LayoutPlan.DefaultMaxHeight);
+                var normals = root["normals"];
+                if (normals != null)
+                {
+                    if (normals.Kind == JsonKind.Boolean) job.Settings.Normals = normals.Boolean ? DefaultNormals : null;
+                    else if (normals.Kind == JsonKind.String)
+                    {
+                        var encoding = MapEncoding.Named(normals.Text);
+                        if (encoding == null || encoding.Stream != StreamKind.Normal)
+                            throw Error(normals, "normals", $"unknown normal encoding {normals.Describe()}; use true, false or one of {LayoutPlan.NormalEncodingNames}");
+                        job.Settings.Normals = encoding.Name;
+                    }
+                    else throw Error(normals, "normals", $"expected true, false or an encoding name ({LayoutPlan.NormalEncodingNames}), got {normals.Describe()}");
+                }
 
                 var clips = root["clips"];
                 if (clips == null) throw Error(root, "clips", "missing; list at least one clip");

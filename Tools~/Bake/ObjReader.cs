@@ -7,15 +7,20 @@ using System.Text;
 namespace GPUAnimBaker.Offline
 {
     /// <summary>
-    /// Reads the vertex positions (`v` lines) of a Wavefront OBJ frame, in file order, by the
-    /// contract of Documentation~/bundle-format.md ("OBJ frames") that gpuanim-check's reader
-    /// follows too; Tools~/testcases/obj-frames.json holds the cases both are tested against.
+    /// Reads the vertex positions (`v` lines) of a Wavefront OBJ frame, in file order, and its normals
+    /// (`vn` lines) when asked, by the contract of Documentation~/bundle-format.md ("OBJ frames") that
+    /// gpuanim-check's reader follows too; Tools~/testcases/obj-frames.json holds the cases both are
+    /// tested against.
     /// </summary>
     static class ObjReader
     {
         public const string NoVertices = "the file has no vertices ('v' lines); is it an OBJ frame?";
+        public const string NoNormals = "the file has no normals ('vn' lines); export the frames with normals, or bake without them";
 
-        public static float[] ReadPositions(string path)
+        public static float[] ReadPositions(string path) => Read(path, false, out _);
+
+        /// <summary>The positions of the file at <paramref name="path"/> and, when <paramref name="withNormals"/>, its normals (else null).</summary>
+        public static float[] Read(string path, bool withNormals, out float[] normals)
         {
             byte[] bytes;
             try
@@ -26,13 +31,20 @@ namespace GPUAnimBaker.Offline
             {
                 throw new BakeException(path, $"cannot read the frame ({e.Message}); check that it is readable");
             }
-            return ReadPositions(bytes, path);
+            return Read(bytes, path, withNormals, out normals);
         }
 
         /// <summary>The positions of an OBJ file's bytes; <paramref name="path"/> names it in messages.</summary>
-        public static float[] ReadPositions(byte[] bytes, string path)
+        public static float[] ReadPositions(byte[] bytes, string path) => Read(bytes, path, false, out _);
+
+        /// <summary>
+        /// The positions of an OBJ file's bytes and, when <paramref name="withNormals"/>, its normals, one per vertex
+        /// (else null: normal lines are then not read at all); <paramref name="path"/> names it in messages.
+        /// </summary>
+        public static float[] Read(byte[] bytes, string path, bool withNormals, out float[] normals)
         {
             var xyz = new List<float>();
+            var nxyz = withNormals ? new List<float>() : null;
             var position = bytes.Length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
             var lineNumber = 0;
             var tokens = new List<KeyValuePair<int, int>>();
@@ -48,10 +60,20 @@ namespace GPUAnimBaker.Offline
                     position++;
                 }
                 Tokenize(bytes, start, end, tokens);
-                if (tokens.Count == 0 || tokens[0].Value != 1 || bytes[tokens[0].Key] != 'v') continue;
-                ReadVertex(bytes, tokens, xyz, path, lineNumber);
+                if (tokens.Count == 0 || bytes[tokens[0].Key] != 'v') continue;
+                if (tokens[0].Value == 1) ReadTriple(bytes, tokens, xyz, path, lineNumber, false);
+                else if (nxyz != null && tokens[0].Value == 2 && bytes[tokens[0].Key + 1] == 'n') ReadTriple(bytes, tokens, nxyz, path, lineNumber, true);
             }
             if (xyz.Count == 0) throw new BakeException(path, NoVertices);
+            normals = null;
+            if (nxyz != null)
+            {
+                if (nxyz.Count == 0) throw new BakeException(path, NoNormals);
+                if (nxyz.Count != xyz.Count)
+                    throw new BakeException(path,
+                        $"the file has {nxyz.Count / 3} normals ('vn' lines) for {xyz.Count / 3} vertices; write one normal per vertex, in vertex order");
+                normals = nxyz.ToArray();
+            }
             return xyz.ToArray();
         }
 
@@ -70,9 +92,12 @@ namespace GPUAnimBaker.Offline
             }
         }
 
-        static void ReadVertex(byte[] bytes, List<KeyValuePair<int, int>> tokens, List<float> xyz, string path, int line)
+        /// <summary>A <c>v</c> line's position or, with <paramref name="normal"/>, a <c>vn</c> line's normal.</summary>
+        static void ReadTriple(byte[] bytes, List<KeyValuePair<int, int>> tokens, List<float> xyz, string path, int line, bool normal)
         {
             var vertex = xyz.Count / 3;
+            var what = normal ? "normal" : "vertex";
+            var fix = normal ? "fix the mesh's normals" : null;
             var values = new float[Math.Max(0, tokens.Count - 1)];
             for (var t = 1; t < tokens.Count; t++)
             {
@@ -80,15 +105,17 @@ namespace GPUAnimBaker.Offline
                 var text = Encoding.UTF8.GetString(bytes, token.Key, token.Value);
                 if (IsNonFiniteWord(bytes, token.Key, token.Value))
                     throw new BakeException($"{path}:{line}",
-                        $"vertex {vertex} has the coordinate '{text}', which is not finite; fix the mesh or the animation so every position is finite");
+                        $"{what} {vertex} has the coordinate '{text}', which is not finite; {fix ?? "fix the mesh or the animation so every position is finite"}");
                 if (!IsDecimal(bytes, token.Key, token.Value))
                     throw new BakeException($"{path}:{line}", $"cannot read the coordinate '{text}' as a number");
                 values[t - 1] = (float)ParseDouble(text);
                 if (float.IsInfinity(values[t - 1]))
                     throw new BakeException($"{path}:{line}",
-                        $"vertex {vertex} has the coordinate '{text}', beyond the float range (±3.4e38); fix the mesh or scale the model down");
+                        $"{what} {vertex} has the coordinate '{text}', beyond the float range (±3.4e38); {fix ?? "fix the mesh or scale the model down"}");
             }
-            if (values.Length < 3) throw new BakeException($"{path}:{line}", "a 'v' line needs three coordinates");
+            if (values.Length < 3) throw new BakeException($"{path}:{line}", $"a '{(normal ? "vn" : "v")}' line needs three coordinates");
+            if (normal && values[0] == 0f && values[1] == 0f && values[2] == 0f)
+                throw new BakeException($"{path}:{line}", $"normal {vertex} has zero length; fix the mesh's normals");
             xyz.Add(values[0]);
             xyz.Add(values[1]);
             xyz.Add(values[2]);

@@ -102,9 +102,11 @@ namespace GPUAnimBaker.Offline
                 referenceFiles[c] = FrameFiles(jobDir, job.Clips[c], c);
 
             var first = new float[job.Clips.Count][];
-            for (var c = 0; c < job.Clips.Count; c++) first[c] = ObjReader.ReadPositions(referenceFiles[c][0]);
+            var withNormals = job.Settings.NormalEncoding != null;
+            var firstNormals = new float[job.Clips.Count][];
+            for (var c = 0; c < job.Clips.Count; c++) first[c] = ObjReader.Read(referenceFiles[c][0], withNormals, out firstNormals[c]);
             LayoutPlan.Create(job.Name, job.Settings.Precision, job.Settings.Layout, first[0].Length / 3, job.Settings.MaxWidth, job.Settings.MaxHeight,
-                job.Clips.Select(c => c.Name).ToList(), referenceFiles.Select(f => f.Length).ToList());
+                job.Clips.Select(c => c.Name).ToList(), referenceFiles.Select(f => f.Length).ToList(), job.Settings.NormalEncoding);
 
             for (var c = 0; c < job.Clips.Count; c++)
             {
@@ -113,7 +115,9 @@ namespace GPUAnimBaker.Offline
                 var files = referenceFiles[c];
                 for (var f = 0; f < files.Length; f++)
                 {
-                    clip.Frames.Add(f == 0 ? first[c] : ObjReader.ReadPositions(files[f]));
+                    float[] normals = null;
+                    clip.Positions.Add(f == 0 ? first[c] : ObjReader.Read(files[f], withNormals, out normals));
+                    if (withNormals) clip.Normals.Add(f == 0 ? firstNormals[c] : normals);
                     clip.FrameSources.Add(files[f]);
                 }
                 input.Clips.Add(clip);

@@ -54,6 +54,44 @@ namespace GPUAnimBaker.Offline.Tests
             Assert.AreEqual(error["message"].Text, e.Message);
         }
 
+        public static IEnumerable<string> NormalCaseNames()
+        {
+            foreach (var c in Cases())
+                if (c["normals"] != null || c["normalsError"] != null) yield return c["name"].Text;
+        }
+
+        [Test]
+        public void Table_HasNormalCasesOfBothKinds()
+        {
+            var cases = Cases();
+            Assert.GreaterOrEqual(cases.FindAll(c => c["normals"] != null).Count, 5);
+            Assert.GreaterOrEqual(cases.FindAll(c => c["normalsError"] != null).Count, 10);
+        }
+
+        [TestCaseSource("NormalCaseNames")]
+        public void Reader_AskedForNormals_FollowsTheContract(string name)
+        {
+            var c = Cases().Find(x => x["name"].Text == name);
+            var bytes = c["base64"] != null ? Convert.FromBase64String(c["base64"].Text) : new UTF8Encoding(false).GetBytes(c["text"].Text);
+            const string path = "frames/Run/0007.obj";
+            if (c["normals"] != null)
+            {
+                var positions = ObjReader.Read(bytes, path, true, out var normals);
+                Assert.AreEqual(c["vertices"].Items.Count * 3, positions.Length, "vertex count");
+                var expected = c["normals"].Items;
+                Assert.AreEqual(expected.Count * 3, normals.Length, "normal count");
+                for (var v = 0; v < expected.Count; v++)
+                for (var axis = 0; axis < 3; axis++)
+                    Assert.AreEqual((float)expected[v].Items[axis].Number, normals[v * 3 + axis], $"normal {v} axis {axis}");
+                return;
+            }
+            var error = c["normalsError"];
+            var e = Assert.Throws<BakeException>(() => ObjReader.Read(bytes, path, true, out _));
+            var line = error["line"];
+            Assert.AreEqual(line.Kind == JsonKind.Null ? path : path + ":" + line.Text, e.Subject);
+            Assert.AreEqual(error["message"].Text, e.Message);
+        }
+
         [Test]
         public void ReadPositions_FromAFile_NamesAnUnreadableOne()
         {

@@ -24,7 +24,7 @@ static class DemoFrames
         var plan = FramePlanner.Plan((float)DemoCreature.ClipLength, DemoCreature.FrameRate, true);
         var frames = Path.Combine("Creature", DemoCreature.ClipName);
         Directory.CreateDirectory(Path.Combine(root, frames));
-        for (var f = 0; f < plan.Frames; f++)
+        for (var f = 0; f < plan.FrameCount; f++)
         {
             var pose = creature.Pose(plan.TimeOf(f));
             var xyz = new float[pose.Length];
@@ -39,7 +39,7 @@ static class DemoFrames
             .Value("name", DemoCreature.ClipName)
             .Value("length", plan.Length)
             .Value("loop", plan.Loop)
-            .Value("frameCount", plan.Frames)
+            .Value("frameCount", plan.FrameCount)
             .Value("frames", frames.Replace('\\', '/'))
             .EndObject()
             .Values("triangles", Array.ConvertAll(creature.Triangles, t => (float)t))

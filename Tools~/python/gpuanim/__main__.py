@@ -2,7 +2,8 @@
 
 Checks the manifest (types, sizes, layout, sampler params, bounds), the maps
 (size, channels, bit depth, colour chunks, padding) and every clip's decoded
-frames against its reference frames; names the likely cause of a failure.
+frames against its reference frames, and its decoded normals by angle where the
+bundle stores normals; names the likely cause of a failure.
 
 Usage examples::
 

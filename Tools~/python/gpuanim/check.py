@@ -10,8 +10,9 @@ from .clipdata import BundleData, ClipData, frames_per_chunk
 from .diagnose import Diagnosis, diagnose_clip
 from .findings import Finding
 from .manifest import Manifest, load_manifest
-from .maps import load_maps
-from .reference import load_reference
+from .maps import load_maps, load_normal_maps
+from .normalcheck import NormalReport, compare_normals, normal_causes
+from .reference import load_reference_frames
 from .rules import ReferenceBounds, far_vertex_rules, manifest_rules, map_rules, reference_rules
 
 # Frames of each clip kept for the report's silhouettes: the worst and these
@@ -54,6 +55,10 @@ class ClipReport:
     worst_value : (float, float, float)
         The worst component's decoded and reference values (model units) and
         its error in steps.
+    normals : NormalReport or None
+        The clip's decoded normals against the reference normals, for a bundle
+        with a normal stream; None otherwise. ``passed`` is the positions' alone:
+        `normals_passed` and `BundleReport.passed` take both.
     """
 
     name: str
@@ -70,6 +75,12 @@ class ClipReport:
     frame_max_steps: np.ndarray = None
     diagnoses: List[Diagnosis] = field(default_factory=list)
     worst_value: Optional[Tuple[float, float, float]] = None
+    normals: Optional[NormalReport] = None
+
+    @property
+    def normals_passed(self) -> bool:
+        """The clip's normals are within their bound (True without a normal stream)."""
+        return self.normals is None or self.normals.passed
 
 
 @dataclass
@@ -107,6 +118,9 @@ class BundleReport:
         Per clip, a few frames for the report's silhouettes.
     maps : list of tuple of ndarray
         The loaded maps (see `gpuanim.maps.load_maps`), for the report.
+    normal_maps : list of ndarray or None
+        Per map set, its normal texture (`gpuanim.maps.load_normal_maps`);
+        None entries for a bundle without a normal stream.
     """
 
     path: Path
@@ -116,10 +130,12 @@ class BundleReport:
     texel_steps: List[np.ndarray] = field(default_factory=list)
     previews: List[Preview] = field(default_factory=list)
     maps: list = field(default_factory=list, repr=False)
+    normal_maps: list = field(default_factory=list, repr=False)
 
     @property
     def passed(self) -> bool:
-        return all(c.passed for c in self.clips) and not any(f.failed for f in self.findings)
+        return all(c.passed and c.normals_passed for c in self.clips) and \
+            not any(f.failed for f in self.findings)
 
     def causes(self) -> Dict[str, List[Tuple[str, Diagnosis]]]:
         """Cause -> [(clip name, its diagnosis)], in order of first appearance."""
@@ -134,8 +150,9 @@ def check_bundle(path: Union[str, Path], chunk_vertex_frames: int = None) -> Bun
     """Check a bundle: spec rules, decode and compare every clip, diagnose failures.
 
     One clip is held at a time: its reference frames (float32), loaded when
-    its turn comes, and the float64 decode of a chunk of its frames at most
-    ``chunk_vertex_frames`` vertex-frames large (`gpuanim.clipdata.CHUNK_VERTEX_FRAMES`).
+    its turn comes (with its normals, for a bundle with a normal stream), and the
+    float64 decode of a chunk of its frames at most ``chunk_vertex_frames``
+    vertex-frames large (`gpuanim.clipdata.CHUNK_VERTEX_FRAMES`).
     Of the clips checked, what the report needs stays: the `ClipReport`, a
     `Preview`, the running bounds, the end frames for later diagnoses, and the
     texel map of steps.
@@ -158,14 +175,16 @@ def check_bundle(path: Union[str, Path], chunk_vertex_frames: int = None) -> Bun
     """
     manifest = load_manifest(path)
     maps = load_maps(manifest)
+    normal_maps = load_normal_maps(manifest)
     bundle = BundleData(manifest, maps)
-    findings = manifest_rules(manifest) + map_rules(manifest, maps)
+    findings = manifest_rules(manifest) + map_rules(manifest, maps, normal_maps)
     bounds, far = ReferenceBounds(), []
     texel_steps = [np.full((m.height, m.width), np.nan, np.float32) for m in manifest.maps]
     reports, previews = [], []
     for clip in manifest.clips:
         # Not float64: the reference holds float32 values (as load_reference returns them).
-        reference = np.asarray(load_reference(manifest, clip), np.float32)
+        reference, normals = load_reference_frames(manifest, clip)
+        reference = np.asarray(reference, np.float32)
         data = ClipData(manifest, maps, clip, reference)
         bounds.add(reference)
         far += far_vertex_rules(manifest, clip, reference)
@@ -173,13 +192,19 @@ def check_bundle(path: Union[str, Path], chunk_vertex_frames: int = None) -> Bun
         report = compare(data, chunk_vertex_frames, texel_steps[clip.map])
         if not report.passed:
             report.diagnoses = diagnose_clip(bundle, data)
+        if normals is not None:
+            texture = normal_maps[clip.map]
+            report.normals = compare_normals(manifest, texture, clip, normals,
+                                             chunk_vertex_frames)
+            if not report.normals.passed:
+                report.normals.causes = normal_causes(manifest, texture, clip, normals)
         previews.append(_preview(data, report))
         reports.append(report)
-        del data, reference  # before the next clip's reference is loaded
+        del data, reference, normals  # before the next clip's reference is loaded
     findings += reference_rules(manifest, bounds) + far
     return BundleReport(path=manifest.folder, manifest=manifest, clips=reports,
                         findings=findings, texel_steps=texel_steps, previews=previews,
-                        maps=maps)
+                        maps=maps, normal_maps=normal_maps)
 
 
 def compare(data: ClipData, chunk_vertex_frames: int = None,

@@ -3,35 +3,96 @@
 The loader checks everything a decoder relies on (types, enumerations, map and
 clip consistency, the layout's row stacking) so that later stages can index
 without further checks. See Documentation~/bundle-format.md.
+
+Both format versions load into one model: version 2's ``streams`` and
+``maps[].textures``, and version 1's top-level ``precision`` and position texture
+fields in each map set, which read as version 2 with the position stream alone.
+``Manifest.precision`` and a `MapSet`'s ``name``, ``texture_format`` and ``files``
+are the position stream's in both; ``Manifest.normals`` and ``MapSet.normal`` hold
+the normal stream, None without one.
 """
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath, PureWindowsPath
-from typing import Any, Dict, Tuple, Union
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 from ._fields import Fields
 from .errors import BundleError
 
 FORMAT = "gpuanim-bundle"
-FORMAT_VERSIONS = (1,)
+# Version 1: top-level "precision", a map set's position texture in the map set itself.
+# Version 2: "streams" (position first, then normal) and "maps[].textures", one per stream.
+FORMAT_VERSIONS = (1, 2)
 PRECISIONS = ("rgb24", "rgb24-axis", "rgb24x2", "half")
+NORMAL_ENCODINGS = ("oct24",)
 LAYOUTS = ("per-clip", "atlas")
+# The streams a version 2 manifest may list, each with the encodings it knows.
+STREAM_ENCODINGS = {"position": PRECISIONS, "normal": NORMAL_ENCODINGS}
+SEMANTICS = tuple(STREAM_ENCODINGS)
 # Texture format and file count each precision stores its map set in.
 MAP_KIND = {"rgb24": ("RGB24", 1), "rgb24-axis": ("RGB24", 1),
             "rgb24x2": ("RGB24", 2), "half": ("RGBAHalf", 1)}
+# ... and each encoding of any stream stores its texture in.
+TEXTURE_KIND = dict(MAP_KIND, oct24=("RGB24", 1))
 MAX_MAP_SIZE = 16384  # Unity's texture size limit; the baker refuses bigger
 
 
 @dataclass(frozen=True)
+class Stream:
+    """One stored attribute (``streams[]``): ``position`` or ``normal``, and its encoding."""
+
+    semantic: str
+    encoding: str
+
+
+@dataclass(frozen=True)
+class Texture:
+    """One stream's texture in a map set: one file, or two (high, low bytes) in rgb24x2.
+
+    ``where`` is its place in the manifest, which messages name with a key
+    after it (``maps[0].textures[1]``; ``maps[0]`` for the position texture of
+    a version 1 manifest, which holds it in the map set itself).
+    """
+
+    stream: str
+    name: str
+    texture_format: str
+    files: Tuple[str, ...]
+    where: str = field(default="", compare=False)
+
+    def key_path(self, key: str) -> str:
+        """The manifest key path of one of its fields: ``maps[0].textures[1].files[0]``."""
+        return f"{self.where}.{key}" if self.where else key
+
+
+@dataclass(frozen=True)
 class MapSet:
-    """One map set: one texture file, or two (high bytes, low bytes) in rgb24x2."""
+    """One map set: its size, and its textures, which share one texel address.
+
+    ``name``, ``texture_format`` and ``files`` are the position texture's (one
+    file, or two, high bytes then low bytes, in rgb24x2): what every decoder of
+    positions reads. ``normal`` is the normal stream's texture, None when the
+    bundle has no normal stream.
+    """
 
     name: str
     width: int
     height: int
     texture_format: str
     files: Tuple[str, ...]
+    normal: Optional[Texture] = None
+    where: str = field(default="", compare=False)  # "maps[0].textures[0]" (v1: "maps[0]")
+
+    @property
+    def position(self) -> Texture:
+        """The position texture, as a `Texture`."""
+        return Texture("position", self.name, self.texture_format, self.files, self.where)
+
+    @property
+    def textures(self) -> Tuple[Texture, ...]:
+        """Every texture of the set, in ``streams`` order (position first)."""
+        return (self.position,) + ((self.normal,) if self.normal is not None else ())
 
 
 @dataclass(frozen=True)
@@ -50,10 +111,16 @@ class Clip:
 
 @dataclass(frozen=True)
 class Manifest:
-    """A validated manifest.
+    """A validated manifest, of either format version.
 
     ``offset``, ``scale``, ``bounds_min`` and ``bounds_max`` are the float32
     values the baker wrote, held as Python floats: each a 3-tuple (x, y, z).
+
+    ``precision`` is the position stream's encoding (version 1's top-level
+    ``precision``). ``normals`` is the normal stream's encoding (``"oct24"``),
+    None when the bundle stores no normals (always in version 1); ``streams``
+    lists every stream in manifest order (a version 1 manifest reads as the
+    position stream alone).
     """
 
     path: Path
@@ -69,6 +136,9 @@ class Manifest:
     clips: Tuple[Clip, ...]
     source: Dict[str, Any]
     settings: Dict[str, Any]
+    format_version: int = 1
+    streams: Tuple[Stream, ...] = ()
+    normals: Optional[str] = None
 
     @property
     def folder(self) -> Path:
@@ -86,7 +156,7 @@ def relative_field(manifest: Manifest, item: Union[Clip, MapSet], file: int = 0)
     """The manifest field that holds a clip's reference folder or a map set's file."""
     if isinstance(item, Clip):
         return f"clips[{manifest.clips.index(item)}].reference"
-    return f"maps[{manifest.maps.index(item)}].files[{file}]"
+    return item.position.key_path(f"files[{file}]")
 
 
 def bundle_path(manifest: Manifest, relative: str, field: str) -> Path:
@@ -194,22 +264,30 @@ def _parse(top: Fields) -> Manifest:
     if version not in FORMAT_VERSIONS:
         raise top.error(f"formatVersion {version} is not known to this checker (it reads "
                         f"{', '.join(map(str, FORMAT_VERSIONS))}); update gpuanim")
-    precision = _choice(top, "precision", PRECISIONS)
+    if version == 1:
+        precision = _choice(top, "precision", PRECISIONS)
+        streams = (Stream("position", precision),)
+    else:
+        streams = _streams(top)
+        precision = streams[0].encoding
     sampler = top.child("samplerParams")
     offset, scale = sampler.vector3("offset"), sampler.vector3("scale")
     _check_sampler_params(sampler, precision, offset, scale)
     bounds = top.child("bounds")
+    map_set = _map_set if version == 1 else _map_set_v2
     manifest = Manifest(
         path=top.path, name=top.string("name"),
         vertex_count=top.integer("vertexCount", minimum=1),
         precision=precision, layout=_choice(top, "layout", LAYOUTS),
         offset=offset, scale=scale,
         bounds_min=bounds.vector3("min"), bounds_max=bounds.vector3("max"),
-        maps=tuple(_map_set(Fields(top.path, m, f"maps[{i}]"), precision)
+        maps=tuple(map_set(Fields(top.path, m, f"maps[{i}]"), streams)
                    for i, m in enumerate(top.array("maps"))),
         clips=tuple(_clip(Fields(top.path, c, f"clips[{i}]"))
                     for i, c in enumerate(top.array("clips"))),
-        source=top.child("source").obj, settings=top.child("settings").obj)
+        source=top.child("source").obj, settings=top.child("settings").obj,
+        format_version=version, streams=streams,
+        normals=next((s.encoding for s in streams if s.semantic == "normal"), None))
     if any(lo > hi for lo, hi in zip(manifest.bounds_min, manifest.bounds_max)):
         raise top.error("bounds.min is above bounds.max on some axis; write the "
                         "animation's bounds over every frame")
@@ -238,25 +316,103 @@ def _check_sampler_params(fields: Fields, precision, offset, scale) -> None:
                            f"[0,0,0] and scale [1,1,1], not {list(offset)} and {list(scale)}")
 
 
-def _map_set(fields: Fields, precision: str) -> MapSet:
+# Keys of version 1 that version 2 moved: where a version 2 manifest has one, it was
+# written half in the old form, and which of the two values holds is not known.
+_MOVED = {"name": "textures[].name", "textureFormat": "textures[].textureFormat",
+          "files": "textures[].files"}
+
+
+def _streams(top: Fields) -> Tuple[Stream, ...]:
+    """Version 2's ``streams``: each once, position first, with an encoding it knows."""
+    if "precision" in top.obj:
+        raise top.error("\"precision\" is a version 1 field; formatVersion 2 names the "
+                        "position encoding in streams[0].encoding: remove \"precision\"")
+    streams: List[Stream] = []
+    for i, entry in enumerate(top.array("streams")):
+        fields = Fields(top.path, entry, f"streams[{i}]")
+        semantic = _choice(fields, "semantic", SEMANTICS)
+        if any(s.semantic == semantic for s in streams):
+            raise fields.error(f"streams[{i}].semantic is \"{semantic}\", a stream listed "
+                               "before; every stream is listed once")
+        if i == 0 and semantic != "position":
+            raise fields.error(f"streams[0].semantic is \"{semantic}\"; the position stream "
+                               "comes first, and every bundle has one")
+        encoding = fields.get("encoding")
+        known = STREAM_ENCODINGS[semantic]
+        if encoding not in known:
+            raise fields.error(f"\"streams[{i}].encoding\" is {json.dumps(encoding)}; a "
+                               f"{semantic} stream's encoding must be one of {', '.join(known)}")
+        streams.append(Stream(semantic, encoding))
+    return tuple(streams)
+
+
+def _map_set(fields: Fields, streams: Tuple[Stream, ...]) -> MapSet:
+    """A version 1 map set: the position texture's fields in the map set itself."""
+    texture = _texture(fields, streams[0], fields.where)
+    map_set = MapSet(name=texture.name, width=fields.integer("width", 1, MAX_MAP_SIZE),
+                     height=fields.integer("height", 1, MAX_MAP_SIZE),
+                     texture_format=texture.texture_format, files=texture.files,
+                     where=fields.where)
+    _check_files(fields, texture)
+    return map_set
+
+
+def _map_set_v2(fields: Fields, streams: Tuple[Stream, ...]) -> MapSet:
+    """A version 2 map set: its size, and ``textures``, one per stream in streams order."""
+    for key, moved in _MOVED.items():
+        if key in fields.obj:
+            raise fields.error(f"{fields.name(key)} is a version 1 field; formatVersion 2 "
+                               f"holds it in {fields.where}.{moved}: remove it")
+    width = fields.integer("width", 1, MAX_MAP_SIZE)
+    height = fields.integer("height", 1, MAX_MAP_SIZE)
+    entries = fields.array("textures")
+    order = ", ".join(s.semantic for s in streams)
+    if len(entries) != len(streams):
+        raise fields.error(f"{fields.where}.textures has {len(entries)} entr"
+                           f"{'y' if len(entries) == 1 else 'ies'}, but the bundle has "
+                           f"{len(streams)} stream(s) ({order}); a map set has one texture per "
+                           "stream, in streams order")
+    textures = []
+    for i, (entry, stream) in enumerate(zip(entries, streams)):
+        where = f"{fields.where}.textures[{i}]"
+        texture_fields = Fields(fields.path, entry, where)
+        named = texture_fields.get("stream")
+        if named != stream.semantic:
+            raise texture_fields.error(f"{where}.stream is {json.dumps(named)}, but streams[{i}] "
+                                       f"is \"{stream.semantic}\"; a map set has one texture "
+                                       f"per stream, in streams order ({order})")
+        textures.append(_texture(texture_fields, stream, where))
+        _check_files(texture_fields, textures[-1])
+    position = textures[0]
+    return MapSet(name=position.name, width=width, height=height,
+                  texture_format=position.texture_format, files=position.files,
+                  normal=next((t for t in textures if t.stream == "normal"), None),
+                  where=position.where)
+
+
+def _texture(fields: Fields, stream: Stream, where: str) -> Texture:
+    """One stream's ``name``, ``textureFormat`` and ``files``, as its encoding stores them."""
+    encoding = stream.encoding
+    # Version 1 names the position encoding "precision", and so do its messages.
+    what = f"precision {encoding}" if stream.semantic == "position" else \
+        f"{stream.semantic} encoding {encoding}"
     texture_format = _choice(fields, "textureFormat", ("RGB24", "RGBAHalf"))
-    expected_format, count = MAP_KIND[precision]
+    expected_format, count = TEXTURE_KIND[encoding]
     if texture_format != expected_format:
-        raise fields.error(f"{fields.where}.textureFormat is {texture_format}, but precision "
-                           f"{precision} stores {expected_format} maps")
+        raise fields.error(f"{where}.textureFormat is {texture_format}, but {what} stores "
+                           f"{expected_format} maps")
     files = fields.array("files")
     if len(files) != count or not all(isinstance(f, str) and f for f in files):
-        raise fields.error(f"{fields.where}.files must be {count} file name(s) for "
-                           f"precision {precision}" +
+        raise fields.error(f"{where}.files must be {count} file name(s) for {what}" +
                            (" (high bytes first, then low bytes)" if count == 2 else "") +
                            f", not {json.dumps(files)}")
-    map_set = MapSet(name=fields.string("name"),
-                     width=fields.integer("width", 1, MAX_MAP_SIZE),
-                     height=fields.integer("height", 1, MAX_MAP_SIZE),
-                     texture_format=texture_format, files=tuple(files))
-    for i, f in enumerate(files):
-        _check_relative(fields, f"{fields.where}.files[{i}]", f)
-    return map_set
+    return Texture(stream=stream.semantic, name=fields.string("name"),
+                   texture_format=texture_format, files=tuple(files), where=where)
+
+
+def _check_files(fields: Fields, texture: Texture) -> None:
+    for i, f in enumerate(texture.files):
+        _check_relative(fields, texture.key_path(f"files[{i}]"), f)
 
 
 def _clip(fields: Fields) -> Clip:

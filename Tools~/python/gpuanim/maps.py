@@ -4,7 +4,7 @@ import struct
 import zlib
 from contextlib import contextmanager
 from pathlib import Path
-from typing import List, Tuple
+from typing import List, Optional, Tuple
 
 import numpy as np
 from PIL import Image
@@ -38,10 +38,38 @@ def load_maps(manifest: Manifest) -> List[Tuple[np.ndarray, ...]]:
         A file is missing, unreadable, of the wrong kind or of the wrong size,
         or leads out of the bundle folder through a link.
     """
-    for k, map_set in enumerate(manifest.maps):
+    for map_set in manifest.maps:
         for i, name in enumerate(map_set.files):
-            bundle_path(manifest, name, f"maps[{k}].files[{i}]")
+            bundle_path(manifest, name, map_set.position.key_path(f"files[{i}]"))
     return [load_map_set(manifest.folder, m) for m in manifest.maps]
+
+
+def load_normal_maps(manifest: Manifest) -> List[Optional[np.ndarray]]:
+    """Load the normal texture of every map set (bundles with a normal stream).
+
+    Returns
+    -------
+    maps : list of (H, W, 3) uint8 or None
+        One per ``manifest.maps`` entry, in texel order (alpha dropped); None
+        for every map set of a bundle without a normal stream.
+
+    Raises
+    ------
+    BundleError
+        As `load_maps`, for the normal textures' files.
+    """
+    found = []
+    for map_set in manifest.maps:
+        texture = map_set.normal
+        if texture is None:
+            found.append(None)
+            continue
+        bundle_path(manifest, texture.files[0], texture.key_path("files[0]"))
+        # The texture in the form load_map_set reads: its name, format and file, the set's size.
+        (texels,) = load_map_set(manifest.folder, MapSet(
+            texture.name, map_set.width, map_set.height, texture.texture_format, texture.files))
+        found.append(texels)
+    return found
 
 
 def load_map_set(folder: Path, map_set: MapSet) -> Tuple[np.ndarray, ...]:

@@ -15,6 +15,9 @@ from .rules import RULES
 AXES = "xyz"
 
 COLUMNS = ("clip", "frames", "max error", "mean error", "max steps", "bound", "result", "cause")
+# The normals' table, for a bundle with a normal stream: angles in degrees.
+NORMAL_COLUMNS = ("normals", "frames", "max angle", "mean angle", "at frame", "vertex", "bound",
+                  "result", "cause")
 UNEXPLAINED = "no known cause"
 
 
@@ -23,26 +26,32 @@ def format_table(report: BundleReport) -> str:
     causes, failed spec rules and notes, one line each (indented)."""
     m = report.manifest
     source = m.source.get("tool", "?")
-    lines = [f"bundle {m.name} ({report.path}): precision {m.precision}, "
+    normals = f"normals {m.normals}, " if m.normals is not None else ""
+    lines = [f"bundle {m.name} ({report.path}): precision {m.precision}, {normals}"
              f"layout {m.layout}, {m.vertex_count} vertices, {len(m.clips)} clip(s), "
              f"made by {source} {m.source.get('toolVersion', '')}".rstrip()]
-    rows = [COLUMNS] + [_row(c) for c in report.clips]
-    widths = [max(len(r[i]) for r in rows) for i in range(len(COLUMNS))]
-    for row in rows:
-        cells = [row[0].ljust(widths[0])]
-        cells += [cell.rjust(w) for cell, w in zip(row[1:-2], widths[1:-2])]
-        cells += [row[-2].ljust(widths[-2]), row[-1]]
-        lines.append("  ".join(cells).rstrip())
+    lines += _aligned([COLUMNS] + [_row(c) for c in report.clips])
+    with_normals = [c.normals for c in report.clips if c.normals is not None]
+    if with_normals:
+        lines += _aligned([NORMAL_COLUMNS] + [_normal_row(c) for c in report.clips
+                                              if c.normals is not None])
     passed = sum(c.passed for c in report.clips)
     failed_rules = sorted({f.rule for f in report.findings if f.failed})
     allowance = report.clips[0].allowance if report.clips else 0.0
     summary = (f"{'PASS' if report.passed else 'FAIL'}: {passed} of {len(report.clips)} "
                f"clip(s) within bound + noise allowance {allowance:.3e}")
+    if with_normals:
+        n = with_normals[0]
+        summary += (f"; normals of {sum(r.passed for r in with_normals)} of {len(with_normals)} "
+                    f"clip(s) within {n.bound:g}° + {n.slack:g}°")
     if failed_rules:
         summary += f"; spec rule(s) broken: {', '.join(failed_rules)}"
     lines.append(summary)
     if report.clips:
         lines.append("  " + _worst_line(report))
+    if with_normals:
+        lines.append("  " + _worst_normal_line(report))
+        lines += ["  " + line for line in _normal_cause_lines(report)]
     likely = False
     for cause, found in report.causes().items():
         clips = ", ".join(name for name, _ in found)
@@ -60,6 +69,72 @@ def format_table(report: BundleReport) -> str:
         lines.append(f"  {'spec' if f.failed else 'note'} [{f.rule}] "
                      f"{_relative(f.path, report)}: {f.message}")
     return "\n".join(lines)
+
+
+def _aligned(rows: List[List[str]]) -> List[str]:
+    """A table's lines: the first column and the last two left-aligned, the rest right."""
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    lines = []
+    for row in rows:
+        cells = [row[0].ljust(widths[0])]
+        cells += [cell.rjust(w) for cell, w in zip(row[1:-2], widths[1:-2])]
+        cells += [row[-2].ljust(widths[-2]), row[-1]]
+        lines.append("  ".join(cells).rstrip())
+    return lines
+
+
+def _normal_row(clip: ClipReport) -> List[str]:
+    n = clip.normals
+    cause = "" if n.passed else (", ".join(c.title for c in n.causes) or UNEXPLAINED)
+    return [clip.name, str(clip.frames), f"{n.max_angle:.4f}°", f"{n.mean_angle:.4f}°",
+            str(n.worst[0]), str(n.worst[1]), f"{n.bound:g}°", "PASS" if n.passed else "FAIL",
+            cause]
+
+
+def _worst_normal_line(report: BundleReport) -> str:
+    """Where the largest normal angle of the bundle is: clip, frame, vertex, normals, file."""
+    w = worst_normal(report)
+    clip = report.clips[w["clip"]]
+    failing = not clip.normals.passed
+    label = "worst normal" if failing else "largest normal error"
+    vector = lambda v: "(" + ", ".join(f"{c:.5f}" for c in v) + ")"  # noqa: E731
+    return (f"{label}: clip {clip.name}, frame {w['frame']}, vertex {w['vertex']}: decoded "
+            f"{vector(w['decoded'])} vs reference {vector(w['reference'])}, "
+            f"{w['angle']:.4g}° (the bound is {clip.normals.bound:g}° + {clip.normals.slack:g}°); "
+            f"{w['file']}")
+
+
+def worst_normal(report: BundleReport) -> Dict[str, Any]:
+    """The bundle's largest normal angle (the failing clips' first): ``clip`` (its index),
+    ``frame``, ``vertex``, ``angle`` (degrees), ``decoded`` and ``reference`` (unit
+    vectors) and ``file``, the reference frame relative to the bundle folder."""
+    from .reference import frame_file_name
+
+    indices = [i for i, c in enumerate(report.clips) if c.normals is not None]
+    failing = [i for i in indices if not report.clips[i].normals.passed]
+    index = max(failing or indices, key=lambda i: report.clips[i].normals.max_angle)
+    return dict(_normal_worst_plain(report.clips[index].normals), clip=index,
+                file=f"{report.manifest.clips[index].reference.rstrip('/')}/"
+                     f"{frame_file_name(report.clips[index].normals.worst[0])}")
+
+
+def _normal_cause_lines(report: BundleReport) -> List[str]:
+    """One line per cause of failing normals, and one for clips no cause explains."""
+    found: Dict[str, list] = {}
+    for clip in report.clips:
+        for cause in (clip.normals.causes if clip.normals is not None else []):
+            found.setdefault(cause.cause, []).append((clip.name, cause))
+    lines = [f"likely cause: {causes[0][1].title}: {causes[0][1].text}. Fix: "
+             f"{causes[0][1].advice} [clips: {', '.join(name for name, _ in causes)}]"
+             for causes in found.values()]
+    unexplained = [c.name for c in report.clips
+                   if c.normals is not None and not c.normals.passed and not c.normals.causes]
+    if unexplained:
+        lines.append(f"{UNEXPLAINED} fits the normals of clip(s) {', '.join(unexplained)}: "
+                     "neither a normal map flipped vertically nor one converted as sRGB "
+                     "explains them (the position causes are not tried on normals); see the "
+                     "worst normal above")
+    return lines
 
 
 def _row(clip: ClipReport) -> List[str]:
@@ -168,14 +243,42 @@ def report_dict(report: BundleReport) -> Dict[str, Any]:
     clips = [_clip_dict(c) for c in report.clips]
     for i, clip in enumerate(clips):
         clip["worst"] = _plain(worst_value(report, i))
-    return {"path": str(report.path), "name": m.name, "precision": m.precision,
-            "layout": m.layout, "vertexCount": m.vertex_count, "source": m.source,
-            "status": "passed" if report.passed else "failed", "passed": report.passed,
-            "checks": checks,
-            "clips": clips,
-            "diagnoses": [dict(_diagnosis_dict(_worst(found)), clips=[n for n, _ in found])
-                          for found in report.causes().values()],
-            "findings": [_finding_dict(f) for f in report.findings]}
+        normals = report.clips[i].normals
+        if normals is not None:
+            clip["normals"] = _normals_dict(normals, report.manifest.clips[i])
+    result = {"path": str(report.path), "name": m.name, "precision": m.precision,
+              "layout": m.layout, "vertexCount": m.vertex_count, "source": m.source,
+              "status": "passed" if report.passed else "failed", "passed": report.passed,
+              "checks": checks,
+              "clips": clips,
+              "diagnoses": [dict(_diagnosis_dict(_worst(found)), clips=[n for n, _ in found])
+                            for found in report.causes().values()],
+              "findings": [_finding_dict(f) for f in report.findings]}
+    if m.normals is not None:  # only then: a bundle without normals reads as before
+        checks["normals"] = "pass" if all(c.normals_passed for c in report.clips) else "fail"
+        result = {k: result[k] for k in ("path", "name", "precision")} | \
+            {"normals": m.normals} | {k: v for k, v in result.items() if k not in
+                                      ("path", "name", "precision")}
+    return result
+
+
+def _normals_dict(n, entry) -> Dict[str, Any]:
+    from .reference import frame_file_name
+
+    worst = _normal_worst_plain(n)
+    worst["file"] = f"{entry.reference.rstrip('/')}/{frame_file_name(n.worst[0])}"
+    return {"encoding": n.encoding, "passed": n.passed, "maxAngle": _number(n.max_angle),
+            "meanAngle": _number(n.mean_angle), "bound": _number(n.bound),
+            "slack": _number(n.slack), "worst": worst,
+            "frameMaxAngle": _numbers(n.frame_max_angle),
+            "causes": [{"cause": c.cause, "title": c.title, "text": c.text,
+                        "advice": c.advice, "within": _number(c.within)} for c in n.causes]}
+
+
+def _normal_worst_plain(n) -> Dict[str, Any]:
+    decoded, reference = n.worst_value
+    return {"frame": int(n.worst[0]), "vertex": int(n.worst[1]), "angle": _number(n.max_angle),
+            "decoded": _numbers(decoded), "reference": _numbers(reference)}
 
 
 def _clip_dict(clip: ClipReport) -> Dict[str, Any]:

@@ -83,6 +83,18 @@ def write_index(root: Path, bundles: List[Dict[str, Any]], summary: str) -> Path
             parts.append(f"<li><b>{verdict}: {e(d['title'])}</b> ({e(', '.join(d['clips']))}): "
                          f"{e(d['text'])}; RMS error {d['stepsBefore']:.3g} &rarr; "
                          f"{d['stepsAfter']:.3g} steps. <i>Fix: {e(d['advice'])}</i></li>")
+        for c in b["clips"]:
+            n = c.get("normals")
+            if n is None:
+                continue
+            w = n["worst"]
+            verdict = "within" if n["passed"] else "beyond"
+            causes = "".join(f"; likely cause: {e(x['title'])}. <i>Fix: {e(x['advice'])}</i>"
+                             for x in n["causes"])
+            parts.append(f"<li class='{'' if n['passed'] else 'fail'}'>normals of "
+                         f"{e(c['name'])}: largest angle {w['angle']:.4g}&deg; at frame "
+                         f"{w['frame']}, vertex {w['vertex']} ({e(w['file'])}), {verdict} the "
+                         f"bound {n['bound']:g}&deg; + {n['slack']:g}&deg;{causes}</li>")
         for f in b["findings"]:
             kind = "spec" if f["severity"] == "fail" else "note"
             parts.append(f"<li class='{'fail' if kind == 'spec' else ''}'>{kind} "

@@ -37,6 +37,9 @@ OFFLINE_TOOL = "gpuanim-bake"  # source.tool of the offline command; anything el
 COLOUR_CHUNKS = ("gAMA", "sRGB", "cHRM", "iCCP")
 MODE_TOKENS = {"rgb24": "RGB24", "rgb24-axis": "RGB24Axis", "rgb24x2": "RGB24x2",
                "half": "RGBAHalf"}
+# A normal texture is named as its set's position texture, with NormalMap_<token> for
+# AnimMap_<mode> (bundle-format.md, "File names").
+NORMAL_TOKENS = {"oct24": "Oct24"}
 # The spec's far-vertex rule: a coordinate more than this many sizes from its
 # axis's middle is far (bundle-format.md, "Far vertices"; FarVertices.Limit in C#).
 FAR_SIZES = 100.0
@@ -49,18 +52,30 @@ def manifest_rules(m: Manifest) -> List[Finding]:
     return _layout(m) + _sampler_params(m) + _file_names(m) + _frame_counts(m)
 
 
-def map_rules(m: Manifest, maps: Sequence[Tuple[np.ndarray, ...]]) -> List[Finding]:
-    """Rules on the loaded maps: colour chunks, padding texels, half alpha."""
+def map_rules(m: Manifest, maps: Sequence[Tuple[np.ndarray, ...]],
+              normal_maps: Sequence[Optional[np.ndarray]] = None) -> List[Finding]:
+    """Rules on the loaded maps: colour chunks, padding texels, half alpha.
+
+    ``normal_maps``: the normal texture of each map set (`gpuanim.maps.load_normal_maps`),
+    held to the same colour-chunk and padding rules; None for a bundle without normals.
+    """
     found = []
     for index, map_set in enumerate(m.maps):
-        for name in map_set.files:
+        normal = normal_maps[index] if normal_maps is not None else None
+        names = list(map_set.files)
+        if map_set.normal is not None and normal is not None:
+            names += list(map_set.normal.files)
+        for name in names:
             if name.lower().endswith(".png"):
                 chunks = sorted(set(png_chunks(m.folder / name)) & set(COLOUR_CHUNKS))
                 if chunks:
                     found.append(Finding("colour-chunks", FAIL, m.folder / name,
                                          f"carries {', '.join(chunks)}: a viewer or importer may "
                                          "colour-convert the map; write it without them"))
-        found += _padding(m, index, maps[index]) + _half_alpha(m, index, maps[index])
+        found += _padding(m, index, maps[index])
+        if map_set.normal is not None and normal is not None:
+            found += _padding(m, index, (normal,), map_set.normal.files)
+        found += _half_alpha(m, index, maps[index])
     return found
 
 
@@ -290,6 +305,14 @@ def _file_names(m: Manifest) -> List[Finding]:
             found.append(Finding("file-names", NOTE, m.path,
                                  f"map \"{map_set.name}\" ({', '.join(map_set.files)}): the spec "
                                  f"names it \"{name}\" ({', '.join(files)})"))
+        normal = map_set.normal
+        if normal is not None and m.normals in NORMAL_TOKENS:
+            expected = (name[:-len(f"AnimMap_{MODE_TOKENS[m.precision]}")] +
+                        f"NormalMap_{NORMAL_TOKENS[m.normals]}")
+            if normal.name != expected or normal.files != (expected + ".png",):
+                found.append(Finding("file-names", NOTE, m.path,
+                                     f"normal map \"{normal.name}\" ({', '.join(normal.files)}): "
+                                     f"the spec names it \"{expected}\" ({expected}.png)"))
         if clip.reference.rstrip("/") != "reference/" + sanitize(clip.name):
             found.append(Finding("file-names", NOTE, m.path,
                                  f"clip \"{clip.name}\": reference folder \"{clip.reference}\"; "
@@ -318,7 +341,11 @@ def _frame_counts(m: Manifest) -> List[Finding]:
                     f"{m.source.get('tool')!r}, so was it baked another way?")]
 
 
-def _padding(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Finding]:
+def _padding(m: Manifest, index: int, files: Sequence[np.ndarray],
+             names: Sequence[str] = None) -> List[Finding]:
+    """Padding texels of one texture of a map set (its files' ``names``, the position
+    texture's by default)."""
+    names = m.maps[index].files if names is None else names
     width = m.maps[index].width
     found = []
     for clip in (c for c in m.clips if c.map == index):
@@ -327,7 +354,7 @@ def _padding(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Findi
             continue
         # The last row of every frame: where its vertices end and padding starts.
         rows = clip.first_row + (np.arange(clip.frames) + 1) * clip.rows_per_frame - 1
-        for name, texels in zip(m.maps[index].files, files):
+        for name, texels in zip(names, files):
             pad = texels[rows, used:]
             dirty = np.argwhere(np.any(pad != 0, axis=-1))
             if len(dirty):

@@ -60,3 +60,13 @@ MATCH_FRAMES = 8
 # vertex: a sample of 2048 measures a mismatched fraction to about 1% and keeps
 # the brute-force search to 2048 x vertexCount distances.
 MATCH_VERTICES = 2048
+
+# --- Normals (gpuanim.normalcheck) ------------------------------------------
+
+# Float slack, in degrees, added to a normal encoding's bound (0.0586 degrees for
+# oct24, normals.BOUND_DEGREES). The spec sets it ("What gpuanim-check verifies"):
+# float32 normals (the reference frames' and a baker's float32 arithmetic before
+# it encodes) are off their exact direction by a few float32 steps, each 6e-8
+# radians or 3.4e-6 degrees; 1e-4 leaves a margin of some ten times and is still
+# 586 times below the bound itself.
+NORMAL_SLACK_DEGREES = 1e-4

@@ -1,6 +1,8 @@
 """A tiny bundle *encoder* written from the spec, to make test bundles.
 
-It is independent of the package under test: it encodes, the package decodes.
+It is independent of the package under test: it encodes, the package decodes
+(its oct24 normal encoder too is written here from the spec's "Normal encodings",
+apart from gpuanim.normals).
 """
 
 import json
@@ -36,6 +38,7 @@ class FakeBundle:
     path: Path
     positions: Dict[str, np.ndarray]
     decoded: Dict[str, np.ndarray]
+    normals: Optional[Dict[str, np.ndarray]] = None
 
     @property
     def manifest_path(self) -> Path:
@@ -97,6 +100,42 @@ def encode(positions: np.ndarray, offset, scale, precision: str):
     return [q.astype(np.uint8)], decoded
 
 
+def oct24_decode(texels: np.ndarray) -> np.ndarray:
+    """The spec's oct24 decoding: (..., 3) bytes -> (..., 3) unit normals (float64)."""
+    t = np.asarray(texels, np.int64)
+    codes = np.stack([16 * t[..., 0] + (t[..., 1] >> 4), 256 * (t[..., 1] & 15) + t[..., 2]], -1)
+    uv = codes * 2.0 / 4095 - 1
+    n = np.concatenate([uv, 1 - np.abs(uv).sum(-1, keepdims=True)], -1)
+    fold = np.maximum(-n[..., 2:], 0)
+    n[..., :2] -= np.where(n[..., :2] >= 0, 1.0, -1.0) * fold
+    return n / np.linalg.norm(n, axis=-1, keepdims=True)
+
+
+def oct24_encode(normals: np.ndarray) -> np.ndarray:
+    """The spec's oct24 encoding: of the four codes around the exact (u, v), the one whose
+    decoded normal is closest; a zero or non-finite normal is written as +z."""
+    n = np.asarray(normals, np.float64).reshape(-1, 3)
+    length = np.linalg.norm(n, axis=1)
+    good = np.isfinite(length) & (length > 0)
+    n = np.where(good[:, None], n / np.where(good, length, 1)[:, None], [0.0, 0.0, 1.0])
+    sign = lambda a: np.where(a >= 0, 1.0, -1.0)  # noqa: E731  (sign(0) = +1)
+    uv = n[:, :2] / np.abs(n).sum(1, keepdims=True)
+    below = (1 - np.abs(uv[:, ::-1])) * sign(uv)
+    uv = np.where(n[:, 2:] < 0, below, uv)
+    low = np.floor((uv + 1) * 4095 / 2).astype(np.int64)
+    best, best_dot = np.zeros_like(low), np.full(len(n), -np.inf)
+    for du, dv in ((0, 0), (1, 0), (0, 1), (1, 1)):
+        code = np.clip(low + [du, dv], 0, 4095)
+        texel = np.stack([code[:, 0] >> 4, (code[:, 0] & 15) << 4 | code[:, 1] >> 8,
+                          code[:, 1] & 255], 1)
+        dot = (oct24_decode(texel) * n).sum(1)
+        better = dot > best_dot
+        best[better], best_dot[better] = code[better], dot[better]
+    u, v = best[:, 0], best[:, 1]
+    texels = np.stack([u >> 4, (u & 15) << 4 | v >> 8, v & 255], 1).astype(np.uint8)
+    return texels.reshape(np.shape(normals))
+
+
 def save_png(path: Path, texels: np.ndarray) -> None:
     """Texel-order (H, W, 3) uint8 as a PNG, top row first."""
     Image.fromarray(np.ascontiguousarray(texels[::-1]), "RGB").save(path)
@@ -106,8 +145,10 @@ def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rg
                 layout: str = "per-clip", max_width: int = 2048, name: str = "Test",
                 loop: bool = True, faces: Optional[np.ndarray] = None,
                 bounds: Optional[Tuple[np.ndarray, np.ndarray]] = None,
-                reference: Optional[Dict[str, np.ndarray]] = None) -> FakeBundle:
-    """Bake clips of positions into a bundle folder, per the spec.
+                reference: Optional[Dict[str, np.ndarray]] = None,
+                normals: Optional[Dict[str, np.ndarray]] = None,
+                version: Optional[int] = None) -> FakeBundle:
+    """Bake clips of positions (and normals) into a bundle folder, per the spec.
 
     Parameters
     ----------
@@ -119,6 +160,12 @@ def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rg
         Bounds to bake with instead of the positions' own (too small ones clip).
     reference : dict of str to (frames, vertices, 3) float, optional
         Reference frames to write instead of ``clips`` (a bake of other data).
+    normals : dict of str to (frames, vertices, 3) float, optional
+        Per clip, its normals: stored as an ``oct24`` normal stream and written
+        as ``vn`` lines of the reference frames (with ``f a//a`` faces). A
+        bundle with normals is a version 2 bundle.
+    version : int, optional
+        The manifest's formatVersion: 1 (the default without normals) or 2.
     """
     folder.mkdir(parents=True, exist_ok=True)
     clips = {k: np.asarray(v, np.float32) for k, v in clips.items()}
@@ -132,20 +179,30 @@ def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rg
     channels = 4 if precision == "half" else 3
     dtype = np.float16 if precision == "half" else np.uint8
 
+    version = version or (2 if normals is not None else 1)
+    if normals is not None:
+        normals = {k: np.asarray(v, np.float32) for k, v in normals.items()}
     groups = [[c] for c in clips] if layout == "per-clip" else [list(clips)]
     maps, table, decoded = [], [], {}
     for index, group in enumerate(groups):
         height = sum(clips[c].shape[0] * rows for c in group)
         textures = [np.zeros((height, width, channels), dtype) for _ in MODE[precision]]
+        normal_texture = np.zeros((height, width, 3), np.uint8)
         first = 0
         for clip in group:
             stored, decoded[clip] = encode(clips[clip], offset, scale, precision)
             frames = clips[clip].shape[0]
-            for texture, values in zip(textures, stored):
-                padded = np.zeros((frames, rows * width, channels), dtype)
+            if normals is not None:
+                stored_normals = oct24_encode(normals[clip])
+                textures_and_values = [(normal_texture, stored_normals)]
+            else:
+                textures_and_values = []
+            for texture, values in list(zip(textures, stored)) + textures_and_values:
+                depth = texture.shape[-1]
+                padded = np.zeros((frames, rows * width, depth), texture.dtype)
                 padded[:, :vertex_count] = values
                 texture[first:first + frames * rows] = padded.reshape(frames * rows, width,
-                                                                      channels)
+                                                                      depth)
             table.append({"name": clip, "map": index, "firstRow": first, "frames": frames,
                           "rowsPerFrame": rows, "length": f32(frames / 30.0), "loop": loop,
                           "reference": f"reference/{_safe(clip)}"})
@@ -159,29 +216,56 @@ def make_bundle(folder: Path, clips: Dict[str, np.ndarray], precision: str = "rg
             else:
                 files.append(base + mode + ".png")
                 save_png(folder / files[-1], texture)
-        maps.append({"name": base + MODE[precision][0].split("_")[0], "width": width,
-                     "height": height,
-                     "textureFormat": "RGBAHalf" if precision == "half" else "RGB24",
-                     "files": files})
+        position = {"name": base + MODE[precision][0].split("_")[0],
+                    "textureFormat": "RGBAHalf" if precision == "half" else "RGB24",
+                    "files": files}
+        if version == 1:
+            maps.append({"name": position["name"], "width": width, "height": height,
+                         "textureFormat": position["textureFormat"], "files": files})
+            continue
+        entries = [dict(stream="position", **position)]
+        if normals is not None:
+            normal_name = base.replace("_AnimMap_", "_NormalMap_") + "Oct24"
+            save_png(folder / (normal_name + ".png"), normal_texture)
+            entries.append({"stream": "normal", "name": normal_name, "textureFormat": "RGB24",
+                            "files": [normal_name + ".png"]})
+        maps.append({"width": width, "height": height, "textures": entries})
 
     for entry in table:
         ref = folder / entry["reference"]
         ref.mkdir(parents=True, exist_ok=True)
         written = clips if reference is None else reference
         for f, frame in enumerate(np.asarray(written[entry["name"]], np.float32)):
-            write_obj(ref / f"{f:04d}.obj", frame, faces)
+            frame_normals = None if normals is None else normals[entry["name"]][f]
+            write_obj(ref / f"{f:04d}.obj", frame, faces, normals=frame_normals)
     manifest = {
-        "format": "gpuanim-bundle", "formatVersion": 1, "name": name,
+        "format": "gpuanim-bundle", "formatVersion": version, "name": name,
         "vertexCount": vertex_count, "precision": precision, "layout": layout,
         "samplerParams": {"offset": [f32(v) for v in offset], "scale": [f32(v) for v in scale]},
         "bounds": {"min": [f32(v) for v in lo], "max": [f32(v) for v in hi]},
         "maps": maps, "clips": table,
         "source": {"tool": "bundle_factory", "toolVersion": "0", "input": "test"},
         "settings": {"maxWidth": max_width}}
+    if version != 1:
+        del manifest["precision"]
+        manifest = {k: manifest[k] for k in ("format", "formatVersion", "name", "vertexCount")} | \
+            {"streams": [{"semantic": "position", "encoding": precision}] +
+             ([{"semantic": "normal", "encoding": "oct24"}] if normals is not None else [])} | \
+            {k: v for k, v in manifest.items() if k not in ("format", "formatVersion", "name",
+                                                             "vertexCount")}
     (folder / "manifest.json").write_text(json.dumps(manifest, indent=1))
     positions = clips if reference is None else \
         {k: np.asarray(v, np.float32) for k, v in reference.items()}
-    return FakeBundle(folder, positions, decoded)
+    return FakeBundle(folder, positions, decoded, normals)
+
+
+def random_normals(rng: np.random.Generator, clips: Dict[str, np.ndarray]) -> Dict[str, np.ndarray]:
+    """Random unit normals (float32) of the shape of each clip's positions."""
+    found = {}
+    for name, positions in clips.items():
+        n = rng.normal(size=positions.shape)
+        found[name] = (n / np.linalg.norm(n, axis=-1, keepdims=True)).astype(np.float32)
+    return found
 
 
 def _safe(name: str) -> str:

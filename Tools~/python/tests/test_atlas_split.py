@@ -38,7 +38,8 @@ def test_an_atlas_past_the_max_height_continues_in_another_map_set(tmp_path):
     out = bake_atlas(tmp_path)
     manifest = json.loads((out / "manifest.json").read_text())
     # 5 + 3 rows fill the first map set to 8; the next 5 would not fit, so they start Atlas2.
-    assert [m["name"] for m in manifest["maps"]] == ["M_Atlas_AnimMap_RGB24", "M_Atlas2_AnimMap_RGB24"]
+    # The position textures' names, in either manifest version (the model reads both).
+    assert [m.name for m in load_manifest(out).maps] == ["M_Atlas_AnimMap_RGB24", "M_Atlas2_AnimMap_RGB24"]
     assert [m["height"] for m in manifest["maps"]] == [8, 7]
     assert [(c["map"], c["firstRow"]) for c in manifest["clips"]] == [(0, 0), (0, 5), (1, 0), (1, 5)]
     assert manifest["settings"]["maxHeight"] == 8

@@ -127,6 +127,46 @@ def test_bake_and_check(baker, asset, precision, layout):
                 np.testing.assert_array_equal(_plain_obj_vertices(obj), _trimesh_vertices(obj))
 
 
+@pytest.mark.parametrize("asset", ASSETS)
+def test_bake_with_normals_and_check(baker, asset):
+    """Frames with vn lines from the npz normals, baked with "normals": true, then checked:
+    the normals are within oct24's bound, and the baker's texels are the oracle's."""
+    from gpuanim.maps import load_normal_maps
+    from gpuanim.normalcheck import clip_normal_texels
+    from gpuanim.normals import BOUND_DEGREES, encode
+    from gpuanim.reference import load_reference_frames
+    from conftest import MEASUREMENTS
+
+    root = baker.root / "normals"
+    clips = load_clips(TESTDATA / asset, normals=True)
+    entries = write_frames(TESTDATA / asset, root, clips, normals=True)
+    job = write_job(root, asset, entries, "rgb24", "atlas", normals=True)
+    out = root / "out" / job.name[:-len(".job.json")]
+    result = run_bake(job, out)
+    if result.returncode != 0 and "normals" in result.stderr and "unknown" in result.stderr:
+        pytest.skip(f"this gpuanim-bake does not bake normals yet: {result.stderr.strip()}")
+    assert result.returncode == 0, f"gpuanim-bake failed on {job}:\n{result.stderr}"
+    report = check_bundle(out)
+    m = report.manifest
+    assert (m.format_version, m.precision, m.normals) == (2, "rgb24", "oct24")
+    assert report.passed and report.findings == [], report.findings
+    textures = load_normal_maps(m)
+    same = total = 0
+    for clip, entry in zip(report.clips, m.clips):
+        assert clip.passed and clip.normals.passed, (clip.name, clip.normals.worst)
+        assert clip.normals.max_angle <= BOUND_DEGREES + 1e-4
+        _, normals = load_reference_frames(m, entry)
+        expected = next(c for c in clips if c["name"] == entry.name)["normals"]
+        assert np.array_equal(normals, expected)  # the vn lines hold the npz normals exactly
+        stored = clip_normal_texels(m, textures[entry.map], entry)
+        agree = np.all(stored == encode(normals), axis=-1)
+        same, total = same + int(agree.sum()), total + agree.size
+    worst = max(c.normals.max_angle for c in report.clips)
+    MEASUREMENTS.append(f"gpuanim-bake normals of {asset}: worst {worst:.5f} deg; texels equal to "
+                        f"gpuanim.normals.encode: {same} of {total}")
+    assert same >= 0.999 * total
+
+
 def test_wrapped_atlas_decodes_the_same(baker):
     wide = check_bundle(baker.bake("Fox", "rgb24", "atlas", 2048))
     narrow = check_bundle(baker.bake("Fox", "rgb24", "atlas", 512))

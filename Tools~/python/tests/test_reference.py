@@ -9,10 +9,11 @@ import shutil
 import numpy as np
 import pytest
 
-from bundle_factory import write_obj
+from bundle_factory import random_clips, random_normals, write_obj
 from gpuanim import BundleError
 from gpuanim.manifest import load_manifest
-from gpuanim.reference import load_obj_vertices, load_reference
+from gpuanim.reference import (load_obj_frame, load_obj_vertices, load_reference,
+                               load_reference_frames)
 
 
 def test_loads_frames_in_order(bundle, rng):
@@ -182,3 +183,74 @@ def test_linked_bundle_folder_is_fine(bundle, tmp_path):
     link.symlink_to(fake.path, target_is_directory=True)
     m = load_manifest(link)
     assert np.array_equal(load_reference(m, m.clips[0]), fake.positions["Walk"])
+
+
+# --- Normals (OBJ frames rule 6): read when the bundle has a normal stream --------------------
+
+
+@pytest.fixture
+def with_normals(bundle, rng):
+    clips = random_clips(rng)
+    return bundle("rgb24", "atlas", clips=clips, normals=random_normals(rng, clips))
+
+
+def test_normals_are_read_with_the_positions(with_normals):
+    m = load_manifest(with_normals.path)
+    for clip in m.clips:
+        positions, normals = load_reference_frames(m, clip)
+        assert np.array_equal(positions, with_normals.positions[clip.name])
+        assert normals.dtype == np.float32 and normals.shape == positions.shape
+        assert np.array_equal(normals, with_normals.normals[clip.name])  # float32 exact
+        assert np.array_equal(load_reference(m, clip), positions)  # the positions alone
+        assert load_reference_frames(m, clip, normals=False)[1] is None
+
+
+def test_normals_not_asked_for_without_a_normal_stream(bundle):
+    fake = bundle("rgb24")
+    m = load_manifest(fake.path)
+    assert load_reference_frames(m, m.clips[0])[1] is None
+    with pytest.raises(BundleError, match="the file has no normals") as info:
+        load_reference_frames(m, m.clips[0], normals=True)
+    assert info.value.path == fake.path / "reference" / "Walk" / "0000.obj"
+
+
+def test_a_bundle_with_normals_refuses_a_frame_without(with_normals):
+    path = with_normals.path / "reference" / "Run" / "0002.obj"
+    write_obj(path, with_normals.positions["Run"][2])
+    m = load_manifest(with_normals.path)
+    load_reference(m, m.clips[0])  # Walk is whole
+    with pytest.raises(BundleError) as info:
+        load_reference(m, m.clips[1])
+    assert info.value.path == path and info.value.line is None
+    assert info.value.message == ("the file has no normals ('vn' lines); export the frames "
+                                  "with normals, or bake without them")
+
+
+def test_a_broken_normal_names_file_and_line(with_normals):
+    path = with_normals.path / "reference" / "Walk" / "0001.obj"
+    lines = path.read_text().splitlines()
+    lines[37 + 4] = "vn 0 inf 1"  # the fifth normal line
+    path.write_text("\n".join(lines) + "\n")
+    m = load_manifest(with_normals.path)
+    with pytest.raises(BundleError) as info:
+        load_reference(m, m.clips[0])
+    assert (info.value.path, info.value.line) == (path, 42)
+    assert info.value.message == ("normal 4 has the coordinate 'inf', which is not finite; fix "
+                                  "the mesh's normals")
+    # A bundle without normals does not read them: the same frame is fine there.
+    assert load_obj_vertices(path).shape == (37, 3)
+
+
+def test_normals_in_any_order_of_lines(tmp_path, rng):
+    """vn lines before, between or after the v lines: the n-th is vertex n's."""
+    vertices = rng.normal(size=(6, 3)).astype(np.float32)
+    normals = rng.normal(size=(6, 3)).astype(np.float32)
+    v = ["v %.9g %.9g %.9g" % tuple(p) for p in vertices]
+    n = ["vn %.9g %.9g %.9g" % tuple(p) for p in normals]
+    for order in (n + v, v[:2] + n[:4] + v[2:] + n[4:], [x for pair in zip(v, n) for x in pair]):
+        path = tmp_path / "f.obj"
+        path.write_text("\n".join(order + ["f 1//1 2//2 3//3"]) + "\n")
+        read_vertices, read_normals = load_obj_frame(path, normals=True)
+        assert np.array_equal(read_vertices, vertices) and np.array_equal(read_normals, normals)
+        assert load_obj_frame(path)[1] is None
+        assert np.array_equal(load_obj_vertices(path), vertices)

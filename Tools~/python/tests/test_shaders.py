@@ -104,6 +104,11 @@ def test_urp_material_properties_are_all_in_unity_per_material():
 def test_names_shared_with_the_baker_exist_in_the_shaders():
     names = (REPO_ROOT / "Runtime" / "Core" / "ShaderPropertyNames.cs").read_text()
     constants = re.findall(r'const string \w+ = "(_\w+)"', names)
+    # The names only shaders that light with baked normals declare (ShaderPropertyNames.NormalsOnly).
+    normals_only = re.search(r"NormalsOnly\s*=\s*\{([^}]*)\}", names).group(1)
+    normals_only = {dict(re.findall(r'const string (\w+) = "(_\w+)"', names))[c.strip()] for c in normals_only.split(",")}
+    assert normals_only == {"_AnimNormalMap"}
+    constants = [c for c in constants if c not in normals_only]
     # The precision keywords are the position encodings' (one table: Runtime/Core/MapEncoding.cs).
     encodings = (REPO_ROOT / "Runtime" / "Core" / "MapEncoding.cs").read_text()
     keywords = re.findall(r'StreamKind\.Position, "\w+", "(_PRECISION_\w+)"', encodings)
