@@ -135,7 +135,7 @@ namespace GPUAnimBaker.Editor
 
             EditorGUILayout.LabelField(T("bake.mesh"), EditorStyles.boldLabel);
             copies = EditorGUILayout.IntSlider(C("bake.copies"), copies, 1, IndexFormatRule.MaxCopies);
-            if (copies > 1) trailOffset = EditorGUILayout.Vector3Field(C("bake.trailOffset"), trailOffset);
+            if (copies > 1) maxOffsetStep = EditorGUILayout.Vector3Field(C("bake.maxOffsetStep"), maxOffsetStep);
             allow32BitIndices = EditorGUILayout.Toggle(C("bake.allow32BitIndices"), allow32BitIndices);
             EditorGUILayout.LabelField(T("bake.keep"));
             EditorGUILayout.LabelField(T("bake.keep.note"), EditorStyles.wordWrappedMiniLabel);
@@ -231,15 +231,15 @@ namespace GPUAnimBaker.Editor
         void DrawActions(BakeRequest request, bool planned)
         {
             EditorGUI.BeginDisabledGroup(!planned);
-            if (GUILayout.Button(T("bake.bake"))) Bake(request);
+            if (GUILayout.Button(T("bake.bake"))) OnBakeClicked(request);
             EditorGUI.EndDisabledGroup();
             var selected = SelectedModels();
             EditorGUI.BeginDisabledGroup(selected.Count == 0);
-            if (GUILayout.Button(F("bake.bakeSelected", selected.Count))) BakeBatch(request, selected);
+            if (GUILayout.Button(F("bake.bakeSelected", selected.Count))) OnBakeSelectedClicked(request, selected);
             EditorGUI.EndDisabledGroup();
         }
 
-        void Bake(BakeRequest request)
+        void OnBakeClicked(BakeRequest request)
         {
             var job = new BakeJob
             {
@@ -249,7 +249,7 @@ namespace GPUAnimBaker.Editor
                 ExportFolder = validationExport ? System.IO.Path.Combine(ExportRoot, OutputNames.ModelName(model.Facts.AssetPath)) : null
             };
             BakeOutcome outcome = null;
-            Run(() => outcome = ModelBaker.Bake(job, (info, done) => EditorUtility.DisplayCancelableProgressBar(Product, info, done)));
+            Run(() => outcome = ModelBaker.RunJob(job, (info, done) => EditorUtility.DisplayCancelableProgressBar(Product, info, done)));
             if (outcome != null)
             {
                 var notes = string.Join("\n", outcome.Notes.ToArray());
@@ -259,9 +259,9 @@ namespace GPUAnimBaker.Editor
             GUIUtility.ExitGUI();
         }
 
-        void BakeBatch(BakeRequest request, List<string> paths)
+        void OnBakeSelectedClicked(BakeRequest request, List<string> paths)
         {
-            var failures = BatchBaker.BakeAll(paths, request.Settings, request.Mesh, 0f, shader, validationExport ? ExportRoot : null, false);
+            var failures = BatchBaker.BakePaths(paths, request.Settings, request.Mesh, 0f, shader, validationExport ? ExportRoot : null, false);
             EditorUtility.DisplayDialog(Product,
                 failures.Count == 0 ? F("bake.baked", paths.Count) : string.Join("\n", failures.ToArray()), T("bake.ok"));
             GUIUtility.ExitGUI();

@@ -1,4 +1,5 @@
 using UnityEngine;
+using UnityEngine.Serialization;
 
 namespace GPUAnimBaker.Editor
 {
@@ -14,7 +15,7 @@ namespace GPUAnimBaker.Editor
         [SerializeField] int maxHeight = LayoutPlan.DefaultMaxHeight;
         [SerializeField] bool allowFarVertices;
         [SerializeField] int copies = 1;
-        [SerializeField] Vector3 trailOffset;
+        [SerializeField, FormerlySerializedAs("trailOffset")] Vector3 maxOffsetStep;
         [SerializeField] MeshChannels keep = MeshChannelNames.Default;
         [SerializeField] bool allow32BitIndices = true;
         [SerializeField] bool keepReadable;
@@ -52,9 +53,9 @@ namespace GPUAnimBaker.Editor
             request.Mesh.Keep = keep;
             request.Mesh.Allow32BitIndices = allow32BitIndices;
             request.Mesh.KeepReadable = keepReadable;
-            request.Mesh.TrailOffsetX = trailOffset.x;
-            request.Mesh.TrailOffsetY = trailOffset.y;
-            request.Mesh.TrailOffsetZ = trailOffset.z;
+            request.Mesh.MaxOffsetStepX = maxOffsetStep.x;
+            request.Mesh.MaxOffsetStepY = maxOffsetStep.y;
+            request.Mesh.MaxOffsetStepZ = maxOffsetStep.z;
             return request;
         }
 

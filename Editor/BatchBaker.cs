@@ -21,7 +21,7 @@ namespace GPUAnimBaker.Editor
         /// <paramref name="exportRoot"/>, each model's validation bundle goes to exportRoot/&lt;model&gt;.
         /// Returns one line per failure (empty when all baked). Cancelling stops the batch.
         /// </summary>
-        public static List<string> BakeAll(IList<string> paths, BakeSettings settings, MeshBuildSettings mesh, float sampleRate,
+        public static List<string> BakePaths(IList<string> paths, BakeSettings settings, MeshBuildSettings mesh, float sampleRate,
             Shader shader, string exportRoot, bool normalize)
         {
             var failures = new List<string>();
@@ -33,7 +33,7 @@ namespace GPUAnimBaker.Editor
                     try
                     {
                         var index = i;
-                        BakeOne(path, settings, mesh, sampleRate, shader, exportRoot, normalize, (info, done) =>
+                        BakePath(path, settings, mesh, sampleRate, shader, exportRoot, normalize, (info, done) =>
                             EditorUtility.DisplayCancelableProgressBar($"GPU Anim Baker: model {index + 1} of {paths.Count}", path + ": " + info,
                                 (index + done) / paths.Count));
                     }
@@ -59,7 +59,7 @@ namespace GPUAnimBaker.Editor
         /// Bakes the model or prefab at <paramref name="path"/> with every Legacy clip and logs what it made; throws
         /// <see cref="BakeException"/> (bad input, nothing written) or OperationCanceledException.
         /// </summary>
-        public static BakeOutcome BakeOne(string path, BakeSettings settings, MeshBuildSettings mesh, float sampleRate, Shader shader,
+        public static BakeOutcome BakePath(string path, BakeSettings settings, MeshBuildSettings mesh, float sampleRate, Shader shader,
             string exportRoot, bool normalize, ModelSampler.Progress progress)
         {
             if (normalize) ModelNormalizer.Normalize(ModelPathOf(path));
@@ -73,7 +73,7 @@ namespace GPUAnimBaker.Editor
                 Shader = shader,
                 ExportFolder = exportRoot == null ? null : Path.Combine(exportRoot, OutputNames.ModelName(path))
             };
-            var outcome = ModelBaker.Bake(job, progress);
+            var outcome = ModelBaker.RunJob(job, progress);
             Debug.Log($"GPU Anim Baker: baked {path}\n{outcome.Summary}{string.Join("\n", outcome.Notes.ToArray())}", outcome.Prefab);
             return outcome;
         }

@@ -22,7 +22,7 @@ namespace GPUAnimBaker.Editor
         {
             try
             {
-                return BatchBaker.BakeOne(assetPath, settings ?? new BakeSettings(), mesh ?? new MeshBuildSettings(), 0f,
+                return BatchBaker.BakePath(assetPath, settings ?? new BakeSettings(), mesh ?? new MeshBuildSettings(), 0f,
                     ShaderDefaults.Choose(shader), null, false,
                     (info, done) => EditorUtility.DisplayCancelableProgressBar("GPU Anim Baker", assetPath + ": " + info, done)).Prefab;
             }

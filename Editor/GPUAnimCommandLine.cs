@@ -21,7 +21,7 @@ namespace GPUAnimBaker.Editor
                 if (shader == null)
                     throw new BakeException(options.ShaderName, $"no shader of this name; pass -gpuanim-shader {ShaderNames.Unlit} or {ShaderNames.UrpUnlit}");
                 options.Settings.Normals = NormalsRule.Resolve(options.Normals, ShaderDefaults.ReadsNormals(shader));
-                var failures = BatchBaker.BakeAll(options.Models, options.Settings, options.Mesh, options.SampleRate, shader,
+                var failures = BatchBaker.BakePaths(options.Models, options.Settings, options.Mesh, options.SampleRate, shader,
                     options.ExportFolder, options.Normalize);
                 code = failures.Count == 0 ? 0 : 1;
                 Debug.Log($"GPU Anim Baker: {options.Models.Count - failures.Count} of {options.Models.Count} model(s) baked");

@@ -17,7 +17,7 @@ namespace GPUAnimBaker.Editor
         /// <summary>The folder validation bundles go to unless the artist picks another: each model's bundle is a folder in it.</summary>
         public static string DefaultExportRoot => Path.Combine(ProjectRoot, "GPUAnimBundles");
 
-        public static BakeOutcome Bake(BakeJob job, ModelSampler.Progress progress)
+        public static BakeOutcome RunJob(BakeJob job, ModelSampler.Progress progress)
         {
             var facts = job.Source.Facts;
             var request = job.Request;
@@ -36,7 +36,7 @@ namespace GPUAnimBaker.Editor
 
             MapTextures.RequireSupported(facts.AssetPath, request.Settings.Precision, job.ExportFolder != null);
             var sampled = ModelSampler.Sample(job.Source, plan, request.Settings, progress);
-            var result = Baker.Bake(sampled.Input);
+            var result = MapEncoder.Encode(sampled.Input);
             var baked = MeshBuilder.Build(facts.AssetPath, sampled.Parts, sampled.Input.Clips[0].Positions[0], result.Bounds, request.Mesh);
             // The export first: it refuses a folder that is not a bundle before any asset is written.
             if (job.ExportFolder != null) BundleWriter.Write(job.ExportFolder, sampled.Input, result, MapTextures.EncodePng);

@@ -32,7 +32,7 @@ namespace GPUAnimBaker
         public int Map => map;
 
         public int FirstRow => firstRow;
-        public int Frames => frames;
+        public int FrameCount => frames;
         public int RowsPerFrame => rowsPerFrame;
 
         /// <summary>Seconds.</summary>
@@ -42,7 +42,7 @@ namespace GPUAnimBaker
         public bool Loop => loop;
 
         /// <summary>The clip as the core's player schedules it.</summary>
-        public PlayerClip ToPlayerClip() => new PlayerClip(firstRow, frames, rowsPerFrame, loop, length, map);
+        internal PlayerClip ToPlayerClip() => new PlayerClip(firstRow, frames, rowsPerFrame, loop, length, map);
 
         /// <summary>The material's <c>_AnimClip</c>: (firstRow, frames, rowsPerFrame, loop ? 1 : 0).</summary>
         public Vector4 ShaderVector => new Vector4(firstRow, frames, rowsPerFrame, loop ? 1f : 0f);

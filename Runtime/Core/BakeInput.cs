@@ -3,7 +3,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>The sampled frames of one clip.</summary>
-    public sealed class ClipFrames
+    internal sealed class ClipFrames
     {
         public string Name;
 
@@ -67,11 +67,11 @@ namespace GPUAnimBaker
         public string Normals;
 
         /// <summary>The normal stream's encoding, or null (<see cref="Normals"/>).</summary>
-        public MapEncoding NormalEncoding => string.IsNullOrEmpty(Normals) ? null : MapEncoding.Named(Normals);
+        internal MapEncoding NormalEncoding => string.IsNullOrEmpty(Normals) ? null : MapEncoding.Named(Normals);
     }
 
     /// <summary>Who made a bundle: written to the manifest's <c>source</c>.</summary>
-    public sealed class BakeSource
+    internal sealed class BakeSource
     {
         public string Tool = "gpuanim-bake";
         public string ToolVersion = PackageVersion.Value;
@@ -81,7 +81,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>Everything a bake needs: the model's name, settings and sampled clips.</summary>
-    public sealed class BakeInput
+    internal sealed class BakeInput
     {
         public string Name;
         public BakeSettings Settings = new BakeSettings();
@@ -90,7 +90,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>The package version, kept equal to package.json (a test checks it).</summary>
-    public static class PackageVersion
+    internal static class PackageVersion
     {
         public const string Value = "0.1.0";
     }

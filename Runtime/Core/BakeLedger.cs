@@ -7,7 +7,7 @@ namespace GPUAnimBaker
     /// The record of what a bake created: its source and every output by path and GUID. The data
     /// asset holds it, so a re-bake knows which files it may update in place.
     /// </summary>
-    public sealed class BakeLedger
+    internal sealed class BakeLedger
     {
         public string SourcePath = "";
         public string SourceGuid = "";

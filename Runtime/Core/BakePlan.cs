@@ -3,7 +3,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>What a bake will do, decided before sampling: the plan the window shows.</summary>
-    public sealed class BakePlan
+    internal sealed class BakePlan
     {
         public string ModelName;
 

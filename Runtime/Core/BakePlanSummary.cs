@@ -4,7 +4,7 @@ using System.Text;
 namespace GPUAnimBaker
 {
     /// <summary>The plan a bake window shows before baking: file names, map sizes and memory.</summary>
-    public static class BakePlanSummary
+    internal static class BakePlanSummary
     {
         /// <summary>
         /// Plain text, one fact a line. With <paramref name="ownership"/>, each file says whether it is

@@ -3,7 +3,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>A model and the options it is baked with.</summary>
-    public sealed class BakeRequest
+    internal sealed class BakeRequest
     {
         public ModelFacts Model = new ModelFacts();
         public BakeSettings Settings = new BakeSettings();

@@ -6,7 +6,7 @@ namespace GPUAnimBaker
     /// The merged mesh of a bake, engine-free. Copy c holds vertices [c * BaseVertexCount,
     /// (c + 1) * BaseVertexCount); copy 0 is the live pose.
     /// </summary>
-    public sealed class BakedMesh
+    internal sealed class BakedMesh
     {
         /// <summary>Vertices of one copy: the vertex ids 0 .. BaseVertexCount-1 address the map.</summary>
         public int BaseVertexCount;

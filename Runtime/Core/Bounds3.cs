@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>Axis-aligned bounds of positions stored as interleaved xyz floats.</summary>
-    public struct Bounds3
+    internal struct Bounds3
     {
         public double MinX, MinY, MinZ, MaxX, MaxY, MaxZ;
 

@@ -3,7 +3,7 @@ using System;
 namespace GPUAnimBaker
 {
     /// <summary>Path rules for what a player build contains, engine-free (the Editor gathers the paths).</summary>
-    public static class BuildContent
+    internal static class BuildContent
     {
         /// <summary>
         /// Whether an asset path names a project asset the build could hold: under Assets/ or Packages/.

@@ -3,7 +3,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>Player settings that can corrupt the vertex ids of a baked mesh.</summary>
-    public sealed class PlayerMeshSettings
+    internal sealed class PlayerMeshSettings
     {
         /// <summary>Player Settings > Vertex Compression, with Unity's VertexChannelCompressionFlags bits; null when it cannot be read (not checked then).</summary>
         public int? VertexCompressionMask;
@@ -23,7 +23,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>What the build guard needs to know of one baked mesh in the build.</summary>
-    public readonly struct BakedMeshRecord
+    internal readonly struct BakedMeshRecord
     {
         /// <summary>The mesh asset, named in messages.</summary>
         public readonly string AssetPath;
@@ -58,7 +58,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>One bake in the project as the guard finds it: its data and mesh assets and the materials drawn with its mesh.</summary>
-    public sealed class BakedAssets
+    internal sealed class BakedAssets
     {
         public string DataPath;
         public string MeshPath;
@@ -88,7 +88,7 @@ namespace GPUAnimBaker
     /// Both package shaders read it (GPUAnimUnlitBuiltin.cginc, GPUAnimUnlitURPInput.hlsl).</item>
     /// </list>
     /// </summary>
-    public static class BuildGuard
+    internal static class BuildGuard
     {
         /// <summary>Largest integer range half floats hold exactly: 0 .. 2048.</summary>
         public const int HalfExactIntegers = Readability.HalfExactIntegers;

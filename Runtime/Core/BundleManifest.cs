@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>Writes manifest.json, the bundle contract of Documentation~/bundle-format.md.</summary>
-    public static class BundleManifest
+    internal static class BundleManifest
     {
         public const string Format = "gpuanim-bundle";
         /// <summary>The version this baker writes: 2, with streams (positions, and normals when baked).</summary>
@@ -66,7 +66,7 @@ namespace GPUAnimBaker
                     .Value("rowsPerFrame", placement.RowsPerFrame)
                     .Value("length", clip.Length)
                     .Value("loop", clip.Loop)
-                    .Value("reference", FileNames.ReferenceFolder(clip.Name))
+                    .Value("reference", OutputNames.ReferenceFolder(clip.Name))
                     .EndObject();
             }
             json.EndArray();

@@ -21,7 +21,7 @@ namespace GPUAnimBaker
     /// write into the folder. The offline command and the Unity validation export both use it.
     /// </para>
     /// </summary>
-    public static class BundleWriter
+    internal static class BundleWriter
     {
         const string StagingPrefix = ".gpuanim-new-";
         const string OldPrefix = ".gpuanim-old-";
@@ -81,7 +81,7 @@ namespace GPUAnimBaker
             foreach (var map in result.Plan.Maps) files.AddRange(map.Files);
             foreach (var clip in input.Clips)
                 for (var f = 0; f < clip.Positions.Count; f++)
-                    files.Add(FileNames.ReferenceFolder(clip.Name) + "/" + FileNames.ReferenceFrame(f));
+                    files.Add(OutputNames.ReferenceFolder(clip.Name) + "/" + OutputNames.ReferenceFrame(f));
             files.Add(BundleManifest.FileName);
             return files;
         }
@@ -206,7 +206,7 @@ namespace GPUAnimBaker
                 if (reference == null || frames == null || !frames.IsIntegerText || !int.TryParse(frames.Text, out var count) || count < 0)
                     throw new BakeException(manifestPath, $"has a clip with no 'reference' folder or 'frames' count (line {clip.Line}); {untouched}");
                 var folderName = OwnedPath(reference, manifestPath, untouched).TrimEnd('/');
-                for (var f = 0; f < count; f++) owned.Add(folderName + "/" + FileNames.ReferenceFrame(f));
+                for (var f = 0; f < count; f++) owned.Add(folderName + "/" + OutputNames.ReferenceFrame(f));
             }
             return owned;
         }
@@ -244,11 +244,11 @@ namespace GPUAnimBaker
             for (var c = 0; c < input.Clips.Count; c++)
             {
                 var clip = input.Clips[c];
-                var folder = Path.Combine(dir, FileNames.ReferenceFolder(clip.Name));
+                var folder = Path.Combine(dir, OutputNames.ReferenceFolder(clip.Name));
                 Directory.CreateDirectory(folder);
                 for (var f = 0; f < clip.Positions.Count; f++)
                 {
-                    var path = Path.Combine(folder, FileNames.ReferenceFrame(f));
+                    var path = Path.Combine(folder, OutputNames.ReferenceFrame(f));
                     if (writeReference != null) writeReference(c, f, path);
                     else ObjWriter.WriteFrame(path, clip.Positions[f], plan.Normals != null ? clip.Normals[f] : null);
                 }
@@ -353,7 +353,7 @@ namespace GPUAnimBaker
             foreach (var clip in manifest["clips"].Items)
             {
                 var count = int.Parse(clip["frames"].Text);
-                for (var f = 0; f < count; f++) files.Add(clip["reference"].Text + "/" + FileNames.ReferenceFrame(f));
+                for (var f = 0; f < count; f++) files.Add(clip["reference"].Text + "/" + OutputNames.ReferenceFrame(f));
             }
             return files;
         }

@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>One clip of a model and how the artist wants it baked.</summary>
-    public sealed class ClipChoice
+    internal sealed class ClipChoice
     {
         public string Name;
 

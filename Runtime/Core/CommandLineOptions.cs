@@ -7,7 +7,7 @@ namespace GPUAnimBaker
     /// Options of the batch-mode entry point (<c>-executeMethod GPUAnimBaker.Editor.GPUAnimCommandLine.Bake</c>).
     /// Arguments that do not start with <c>-gpuanim-</c> belong to Unity and are skipped.
     /// </summary>
-    public sealed class CommandLineOptions
+    internal sealed class CommandLineOptions
     {
         public const string Usage =
             "Unity -batchmode -projectPath PROJECT -executeMethod GPUAnimBaker.Editor.GPUAnimCommandLine.Bake\n" +
@@ -109,9 +109,9 @@ namespace GPUAnimBaker
                     case "-gpuanim-trail-offset":
                         var xyz = value.Split(',');
                         if (xyz.Length != 3) throw new BakeException(Subject, $"{name} takes X,Y,Z, not '{value}'");
-                        options.Mesh.TrailOffsetX = Float(name, xyz[0]);
-                        options.Mesh.TrailOffsetY = Float(name, xyz[1]);
-                        options.Mesh.TrailOffsetZ = Float(name, xyz[2]);
+                        options.Mesh.MaxOffsetStepX = Float(name, xyz[0]);
+                        options.Mesh.MaxOffsetStepY = Float(name, xyz[1]);
+                        options.Mesh.MaxOffsetStepZ = Float(name, xyz[2]);
                         break;
                     case "-gpuanim-keep":
                         if (!MeshChannelNames.TryParse(value, out options.Mesh.Keep, out var error)) throw new BakeException(Subject, error);

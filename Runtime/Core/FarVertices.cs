@@ -4,7 +4,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>A coordinate the far-vertex rule refuses: where it is, and how far.</summary>
-    public struct FarVertex
+    internal struct FarVertex
     {
         public int Frame, Vertex, Axis;
         public float Value;
@@ -26,7 +26,7 @@ namespace GPUAnimBaker
     /// the bounds, and so the quantization step, of every other vertex. gpuanim-check applies the
     /// same rule to the reference frames, in its own implementation.
     /// </summary>
-    public static class FarVertices
+    internal static class FarVertices
     {
         /// <summary>How many sizes from the middle a coordinate may be. Real models stay within 1.6.</summary>
         public const double Limit = 100.0;

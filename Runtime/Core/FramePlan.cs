@@ -3,7 +3,7 @@ using System;
 namespace GPUAnimBaker
 {
     /// <summary>When to sample a clip: how many frames, and the time of each.</summary>
-    public readonly struct FramePlan
+    internal readonly struct FramePlan
     {
         /// <summary>Number of frames (rows per vertex) the clip takes in the map.</summary>
         public readonly int FrameCount;
@@ -42,7 +42,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>The seed's frame-count rule, with an optional sample-rate override.</summary>
-    public static class FramePlanner
+    internal static class FramePlanner
     {
         /// <summary>
         /// frames = ClosestPowerOfTwo(floor(rate x length)), where rate is the override when given

@@ -3,7 +3,7 @@ using System.Runtime.InteropServices;
 namespace GPUAnimBaker
 {
     /// <summary>IEEE 754 binary16 conversion, round to nearest even (what GPUs and numpy do).</summary>
-    public static class HalfFloat
+    internal static class HalfFloat
     {
         /// <summary>Largest finite half float.</summary>
         public const float MaxValue = 65504f;

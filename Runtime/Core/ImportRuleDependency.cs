@@ -13,7 +13,7 @@ namespace GPUAnimBaker
     /// adding or removing a folder or a mark re-imports the models under that entry. Engine-free: the
     /// Unity glue declares and registers the names.
     /// </summary>
-    public static class ImportRuleDependency
+    internal static class ImportRuleDependency
     {
         public const string Prefix = "GPUAnimBaker/ImportRules/";
 

@@ -3,7 +3,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>A model import setting the GPU bake depends on.</summary>
-    public enum ImportSetting
+    internal enum ImportSetting
     {
         /// <summary>Animation tab, Import Animation: on, or there are no clips.</summary>
         ImportAnimation,
@@ -16,7 +16,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>One change the import rules make, with values named as the Unity inspector shows them.</summary>
-    public readonly struct ImportChange
+    internal readonly struct ImportChange
     {
         public readonly ImportSetting Setting;
         public readonly string From;
@@ -31,7 +31,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>A model importer's current values, as Unity's enum names.</summary>
-    public sealed class ModelImportState
+    internal sealed class ModelImportState
     {
         public bool ImportAnimation;
         public string AnimationType;
@@ -40,7 +40,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>The import settings a model chosen for GPU baking must have (the seed's one-click normalization).</summary>
-    public static class ImportRules
+    internal static class ImportRules
     {
         /// <summary>ModelImporterAnimationType.Legacy.</summary>
         public const string AnimationType = "Legacy";

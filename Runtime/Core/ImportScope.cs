@@ -9,7 +9,7 @@ namespace GPUAnimBaker
     /// Public fields so Unity's JsonUtility can store it in the project's settings file.
     /// </summary>
     [Serializable]
-    public sealed class ImportScope
+    internal sealed class ImportScope
     {
         /// <summary>Project folders, for example <c>Assets/Characters/Baked</c>; a folder covers everything below it.</summary>
         public List<string> Folders = new List<string>();

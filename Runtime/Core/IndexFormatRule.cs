@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>The mesh index format a bake needs, and the limits of vertex ids and copies.</summary>
-    public static class IndexFormatRule
+    internal static class IndexFormatRule
     {
         /// <summary>Most vertices 16-bit indices address, as Unity documents it.</summary>
         public const int MaxUInt16Vertices = 65535;

@@ -6,7 +6,7 @@ using System.Text;
 namespace GPUAnimBaker
 {
     /// <summary>The kinds of value a JSON document holds.</summary>
-    public enum JsonKind
+    internal enum JsonKind
     {
         Null,
         Boolean,
@@ -21,7 +21,7 @@ namespace GPUAnimBaker
     /// their keys in document order; numbers keep their text, so a reader can tell 2048 from 2048.5
     /// and see that 1e400 is not a finite double.
     /// </summary>
-    public sealed class JsonValue
+    internal sealed class JsonValue
     {
         public JsonKind Kind { get; internal set; }
         public int Line { get; internal set; }
@@ -81,7 +81,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>A document that is not JSON, with the line and column where reading stopped.</summary>
-    public sealed class JsonFormatException : Exception
+    internal sealed class JsonFormatException : Exception
     {
         public int Line { get; }
         public int Column { get; }
@@ -100,7 +100,7 @@ namespace GPUAnimBaker
     /// went wrong, which keys it has, or that a key appears twice. A UTF-8 byte-order mark at the
     /// start is skipped; comments and trailing commas are refused (JSON has neither).
     /// </summary>
-    public static class JsonReader
+    internal static class JsonReader
     {
         /// <summary>Deepest nesting accepted; deeper documents are refused rather than overflowing the stack.</summary>
         public const int MaxDepth = 64;

@@ -7,7 +7,7 @@ namespace GPUAnimBaker
     /// A small, deterministic JSON writer (two-space indent, arrays of numbers on one line).
     /// Floats are written as the shortest text that reads back as the same float.
     /// </summary>
-    public sealed class JsonWriter
+    internal sealed class JsonWriter
     {
         readonly StringBuilder text = new StringBuilder();
         int depth;

@@ -11,7 +11,7 @@ namespace GPUAnimBaker
         Atlas
     }
 
-    public static class LayoutNames
+    internal static class LayoutNames
     {
         static readonly string[] Names = { "per-clip", "atlas" };
 

@@ -4,7 +4,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>The texture(s) of one stream in a map set.</summary>
-    public sealed class MapTexturePlan
+    internal sealed class MapTexturePlan
     {
         public StreamKind Stream;
         public MapEncoding Encoding;
@@ -20,7 +20,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>One map set: its size, the clips it holds and the textures of every stream, which share one texel address.</summary>
-    public sealed class MapSetPlan
+    internal sealed class MapSetPlan
     {
         /// <summary>The position texture's name.</summary>
         public string Name;
@@ -44,7 +44,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>Where a clip's frames are: which map set, from which row.</summary>
-    public readonly struct ClipPlacement
+    internal readonly struct ClipPlacement
     {
         public readonly int Map;
         public readonly int FirstRow;
@@ -68,7 +68,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>Sizes and placement of every map of a bake, decided before anything is sampled.</summary>
-    public sealed class LayoutPlan
+    internal sealed class LayoutPlan
     {
         /// <summary>The size OpenGL ES 3.0 guarantees for a texture side.</summary>
         public const int DefaultMaxWidth = 2048;
@@ -196,9 +196,9 @@ namespace GPUAnimBaker
 
         static MapTexturePlan NewTexture(string model, string clip, MapEncoding encoding, string atlasPart, int firstFile)
         {
-            var name = FileNames.TextureName(model, clip, encoding, atlasPart);
-            var files = FileNames.TextureFiles(name, encoding);
-            foreach (var file in files) FileNames.RequireShortEnough(file, clip ?? model);
+            var name = OutputNames.TextureName(model, clip, encoding, atlasPart);
+            var files = OutputNames.TextureFiles(name, encoding);
+            foreach (var file in files) OutputNames.RequireShortEnough(file, clip ?? model);
             return new MapTexturePlan { Stream = encoding.Stream, Encoding = encoding, Name = name, Files = files, FirstFile = firstFile };
         }
 
@@ -211,8 +211,8 @@ namespace GPUAnimBaker
             foreach (var name in clipNames)
             {
                 if (string.IsNullOrEmpty(name)) throw new BakeException(model, "a clip has no name; give every clip a name");
-                var file = FileNames.Sanitize(name);
-                FileNames.RequireShortEnough(file, name.Length > 40 ? name.Substring(0, 40) + "…" : name);
+                var file = OutputNames.Sanitize(name);
+                OutputNames.RequireShortEnough(file, name.Length > 40 ? name.Substring(0, 40) + "…" : name);
                 if (seen.TryGetValue(file, out var other))
                     throw new BakeException(model,
                         $"clips '{other}' and '{name}' would write the same files ('{file}'); rename one of them");

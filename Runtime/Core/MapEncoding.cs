@@ -3,7 +3,7 @@ using System;
 namespace GPUAnimBaker
 {
     /// <summary>The attribute a map stream stores per vertex and frame.</summary>
-    public enum StreamKind
+    internal enum StreamKind
     {
         /// <summary>Object-space positions.</summary>
         Position,
@@ -17,7 +17,7 @@ namespace GPUAnimBaker
     /// filtering. The position encodings are the <see cref="Precision"/> modes; a new encoding is one
     /// more entry in <see cref="All"/> (plus its encoder and its shader decode).
     /// </summary>
-    public sealed class MapEncoding
+    internal sealed class MapEncoding
     {
         /// <summary>The name in job files, manifests and the docs, for example <c>rgb24-axis</c>.</summary>
         public readonly string Name;

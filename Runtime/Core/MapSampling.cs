@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>Texture filter a map needs.</summary>
-    public enum MapFilter
+    internal enum MapFilter
     {
         /// <summary>Exact texel fetches only; the shader blends frames with two samples.</summary>
         Point,
@@ -10,7 +10,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>How maps are sampled: always linear data (never sRGB), no mipmaps, clamped.</summary>
-    public static class MapSampling
+    internal static class MapSampling
     {
         /// <summary>
         /// Bilinear only where frames of a clip sit in adjacent rows (one row per frame) of a map whose

@@ -4,7 +4,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>The keywords and render state a material gets for its <see cref="MaterialSettings"/>.</summary>
-    public sealed class MaterialState
+    internal sealed class MaterialState
     {
         public readonly List<string> EnabledKeywords = new List<string>();
         public readonly List<string> DisabledKeywords = new List<string>();
@@ -28,7 +28,7 @@ namespace GPUAnimBaker
     /// Settings to keywords and render state, and back from a material's keywords: the engine-free
     /// half of the material inspector, so every branch of the shader is set consistently.
     /// </summary>
-    public static class MaterialSetup
+    internal static class MaterialSetup
     {
         // Unity's Rendering.BlendMode values.
         const int Zero = 0, One = 1, SrcAlpha = 5, OneMinusSrcAlpha = 10;

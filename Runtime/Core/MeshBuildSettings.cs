@@ -12,8 +12,8 @@ namespace GPUAnimBaker
         /// <summary>Whether the mesh may use 32-bit indices when 16-bit ones cannot address it (some old mobile GPUs lack them).</summary>
         public bool Allow32BitIndices = true;
 
-        /// <summary>Largest offset one trail copy may be moved from the previous one (model units), so bounds hold the trail.</summary>
-        public float TrailOffsetX, TrailOffsetY, TrailOffsetZ;
+        /// <summary>Largest offset one trail copy may be moved from the previous one (model units): the largest <c>_OffsetStep</c> the material will use, so bounds hold the trail.</summary>
+        public float MaxOffsetStepX, MaxOffsetStepY, MaxOffsetStepZ;
 
         /// <summary>
         /// Keep the maps and the baked mesh readable from scripts (Read/Write) in players, for CPU access

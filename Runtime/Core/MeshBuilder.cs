@@ -8,7 +8,7 @@ namespace GPUAnimBaker
     /// kept channels, vertex ids and copy indices in uv3, one triangle list per material with the
     /// afterimage copies oldest to newest, the index format and bounds that hold every frame.
     /// </summary>
-    public static class MeshBuilder
+    internal static class MeshBuilder
     {
         /// <summary>
         /// Builds the mesh of <paramref name="parts"/> (in vertex-id order) with <paramref name="restPositions"/>
@@ -73,7 +73,7 @@ namespace GPUAnimBaker
             return mesh;
         }
 
-        /// <summary>The bounds of the live pose moved by every trail offset: copy k sits up to k offsets away.</summary>
+        /// <summary>The bounds of the live pose moved by the largest offset step: copy k sits up to k steps away.</summary>
         public static Bounds3 TrailBounds(Bounds3 animationBounds, MeshBuildSettings settings)
         {
             var bounds = animationBounds;
@@ -82,8 +82,8 @@ namespace GPUAnimBaker
                 var b = animationBounds;
                 bounds.Encapsulate(new[]
                 {
-                    (float)(b.MinX + k * settings.TrailOffsetX), (float)(b.MinY + k * settings.TrailOffsetY), (float)(b.MinZ + k * settings.TrailOffsetZ),
-                    (float)(b.MaxX + k * settings.TrailOffsetX), (float)(b.MaxY + k * settings.TrailOffsetY), (float)(b.MaxZ + k * settings.TrailOffsetZ)
+                    (float)(b.MinX + k * settings.MaxOffsetStepX), (float)(b.MinY + k * settings.MaxOffsetStepY), (float)(b.MinZ + k * settings.MaxOffsetStepZ),
+                    (float)(b.MaxX + k * settings.MaxOffsetStepX), (float)(b.MaxY + k * settings.MaxOffsetStepY), (float)(b.MaxZ + k * settings.MaxOffsetStepZ)
                 });
             }
             return bounds;

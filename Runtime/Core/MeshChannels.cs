@@ -23,7 +23,7 @@ namespace GPUAnimBaker
         Uv8 = 1 << 9
     }
 
-    public static class MeshChannelNames
+    internal static class MeshChannelNames
     {
         /// <summary>
         /// What the GPU animation needs: uv for the colour texture. Normals are left out because they

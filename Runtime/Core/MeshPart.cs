@@ -6,7 +6,7 @@ namespace GPUAnimBaker
     /// The mesh data of one skinned renderer, engine-free: what the Unity baker reads from BakeMesh
     /// output, already in the model's root space. Channels the source lacks are null.
     /// </summary>
-    public sealed class MeshPart
+    internal sealed class MeshPart
     {
         /// <summary>What the part came from (the renderer's path), used in error messages.</summary>
         public string Name;

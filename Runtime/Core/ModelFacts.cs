@@ -3,7 +3,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>What the bake needs to know of a model before sampling it, read from its Unity objects.</summary>
-    public sealed class ModelFacts
+    internal sealed class ModelFacts
     {
         /// <summary>Project path of the model or prefab, for example <c>Assets/Models/Fox.fbx</c>.</summary>
         public string AssetPath = "";

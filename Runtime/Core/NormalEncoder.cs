@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>Writes a frame's normals into a map set's normal texture, at the positions' texel address.</summary>
-    public static class NormalEncoder
+    internal static class NormalEncoder
     {
         /// <summary>
         /// Encodes one frame: <paramref name="normals"/> holds vertexCount normals (3 floats each), written for

@@ -14,7 +14,7 @@ namespace GPUAnimBaker
     /// The packed bits do not filter: the maps are point-sampled and decoded normals are blended.
     /// </para>
     /// </summary>
-    public static class NormalOct24
+    internal static class NormalOct24
     {
         /// <summary>The largest code of each coordinate.</summary>
         public const int MaxCode = 4095;

@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>Whether a bake stores the animated normals (the bake window's and the command line's choice).</summary>
-    public enum NormalsChoice
+    internal enum NormalsChoice
     {
         /// <summary>Stored when the bake's shader reads them (a lit shader), left out for an unlit one.</summary>
         Auto,
@@ -12,7 +12,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>What a <see cref="NormalsChoice"/> means for one bake.</summary>
-    public static class NormalsRule
+    internal static class NormalsRule
     {
         /// <summary>The normal encoding a bake uses unless told another: 24-bit octahedral, mobile-safe RGB24.</summary>
         public const string DefaultEncoding = "oct24";

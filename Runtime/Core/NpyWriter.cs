@@ -5,7 +5,7 @@ using System.Text;
 namespace GPUAnimBaker
 {
     /// <summary>Writes NumPy .npy (format 1.0) files: the lossless container of RGBAHalf maps in a bundle.</summary>
-    public static class NpyWriter
+    internal static class NpyWriter
     {
         /// <summary>Writes a (height, width, 4) little-endian float16 array; <paramref name="texels"/> is 8 bytes a texel, row 0 first.</summary>
         public static void WriteHalfMap(Stream stream, int width, int height, byte[] texels)

@@ -8,7 +8,7 @@ namespace GPUAnimBaker
     /// Writes a reference frame: one Wavefront OBJ <c>v</c> line per vertex, in vertex-id order, then, when the bake
     /// stores normals, one <c>vn</c> line per vertex in the same order.
     /// </summary>
-    public static class ObjWriter
+    internal static class ObjWriter
     {
         /// <summary><paramref name="xyz"/>: 3 floats a vertex, written as the shortest text that reads back as the same float.</summary>
         public static string Positions(float[] xyz)

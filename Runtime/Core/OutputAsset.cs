@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>One asset a bake writes: its kind, project path and index among assets of its kind.</summary>
-    public readonly struct OutputAsset
+    internal readonly struct OutputAsset
     {
         public readonly OutputKind Kind;
 

@@ -5,7 +5,7 @@ using System.IO;
 namespace GPUAnimBaker
 {
     /// <summary>Checks, before anything is written, that a bake can write its folder and update its files.</summary>
-    public static class OutputFolder
+    internal static class OutputFolder
     {
         /// <summary>
         /// Throws, naming <paramref name="subject"/>, when <paramref name="folder"/> (or the nearest

@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>What an asset a bake writes is for.</summary>
-    public enum OutputKind
+    internal enum OutputKind
     {
         /// <summary>A map texture (one file of a map set).</summary>
         Map,

@@ -4,7 +4,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>What a bake does at each target path.</summary>
-    public enum OutputAction
+    internal enum OutputAction
     {
         /// <summary>No file there: create the asset.</summary>
         Create,
@@ -13,7 +13,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>The decision for every target of a bake, and earlier outputs the bake no longer makes.</summary>
-    public sealed class OwnershipPlan
+    internal sealed class OwnershipPlan
     {
         public readonly Dictionary<string, OutputAction> Actions = new Dictionary<string, OutputAction>(StringComparer.OrdinalIgnoreCase);
 
@@ -24,7 +24,7 @@ namespace GPUAnimBaker
     /// <summary>
     /// Re-bake ownership: a bake updates the assets it created and never overwrites a file it did not.
     /// </summary>
-    public static class OutputOwnership
+    internal static class OutputOwnership
     {
         /// <summary>
         /// Decides every target. <paramref name="guidAt"/> gives the GUID of the asset at a path, "" for a

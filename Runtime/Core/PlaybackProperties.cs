@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>A float4 shader property, engine-free.</summary>
-    public struct Float4
+    internal struct Float4
     {
         public float X, Y, Z, W;
 
@@ -17,7 +17,7 @@ namespace GPUAnimBaker
     /// The per-instance shader properties of one player (Documentation~/shaders.md): what the
     /// GPUAnimPlayer writes into its renderers' MaterialPropertyBlock, and only when they change.
     /// </summary>
-    public struct PlaybackProperties
+    internal struct PlaybackProperties
     {
         /// <summary><c>_AnimClip</c>: first row, frames, rows per frame, loop.</summary>
         public Float4 Clip;
@@ -38,6 +38,6 @@ namespace GPUAnimBaker
         public Float4 TimeFrom;
 
         public static Float4 ClipVector(PlayerClip clip) =>
-            new Float4(clip.FirstRow, clip.Frames, clip.RowsPerFrame, clip.Loop ? 1f : 0f);
+            new Float4(clip.FirstRow, clip.FrameCount, clip.RowsPerFrame, clip.Loop ? 1f : 0f);
     }
 }

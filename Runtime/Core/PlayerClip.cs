@@ -1,10 +1,10 @@
 namespace GPUAnimBaker
 {
     /// <summary>A clip of a bake as the shader plays it: its rows in the map, frame count, length and loop sampling.</summary>
-    public readonly struct PlayerClip
+    internal readonly struct PlayerClip
     {
         public readonly int FirstRow;
-        public readonly int Frames;
+        public readonly int FrameCount;
         public readonly int RowsPerFrame;
         public readonly bool Loop;
         public readonly float Length;
@@ -12,16 +12,16 @@ namespace GPUAnimBaker
         /// <summary>Map set of the clip: clips of one map set can cross-fade into each other.</summary>
         public readonly int Map;
 
-        public PlayerClip(int firstRow, int frames, int rowsPerFrame, bool loop, float length, int map = 0)
+        public PlayerClip(int firstRow, int frameCount, int rowsPerFrame, bool loop, float length, int map = 0)
         {
             FirstRow = firstRow;
-            Frames = frames;
+            FrameCount = frameCount;
             RowsPerFrame = rowsPerFrame;
             Loop = loop;
             Length = length;
             Map = map;
         }
 
-        public bool IsValid => Frames > 0 && RowsPerFrame > 0 && Length > 0f;
+        public bool IsValid => FrameCount > 0 && RowsPerFrame > 0 && Length > 0f;
     }
 }

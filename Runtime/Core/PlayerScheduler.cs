@@ -7,7 +7,7 @@ namespace GPUAnimBaker
     /// of looping players cost nothing per frame: one heap peek. Engine-free; a single runner
     /// component ticks it.
     /// </summary>
-    public sealed class PlayerScheduler<T> where T : class
+    internal sealed class PlayerScheduler<T> where T : class
     {
         struct Entry
         {

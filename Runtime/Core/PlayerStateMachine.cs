@@ -3,7 +3,7 @@ using System;
 namespace GPUAnimBaker
 {
     /// <summary>Options of a player that the state machine needs.</summary>
-    public sealed class PlayerOptions
+    internal sealed class PlayerOptions
     {
         /// <summary>Playback speed; 0 holds the pose, negative plays backwards.</summary>
         public float Speed = 1f;
@@ -29,7 +29,7 @@ namespace GPUAnimBaker
     /// its MaterialPropertyBlock only after a call, never per frame. Times are the shader's clock,
     /// <c>_GPUAnimTime</c> (scaled seconds that only move forward).
     /// </summary>
-    public sealed class PlayerStateMachine
+    internal sealed class PlayerStateMachine
     {
         readonly PlayerOptions options;
         PlayerClip clip;
@@ -273,7 +273,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>What <see cref="PlayerStateMachine.Update"/> saw happen.</summary>
-    public enum PlayerEvent
+    internal enum PlayerEvent
     {
         None,
         /// <summary>Fade-in finished.</summary>

@@ -6,7 +6,7 @@ namespace GPUAnimBaker
     /// Writes positions into map texels, in texel order (row 0 at the bottom, as Unity's Texture2D
     /// raw data): 3 bytes a texel for RGB24 maps, 4 little-endian half floats for RGBAHalf.
     /// </summary>
-    public sealed class PositionEncoder
+    internal sealed class PositionEncoder
     {
         readonly Precision precision;
         readonly SamplerParams samplerParams;

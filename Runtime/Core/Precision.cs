@@ -16,7 +16,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>The facts of precision modes, read from their <see cref="MapEncoding"/>.</summary>
-    public static class PrecisionNames
+    internal static class PrecisionNames
     {
         static readonly MapEncoding[] Positions = MapEncoding.For(StreamKind.Position);
 
@@ -45,7 +45,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>Texture formats a map can have, named as Unity's <c>TextureFormat</c> names them.</summary>
-    public enum TextureFormatName
+    internal enum TextureFormatName
     {
         RGB24,
         RGBAHalf

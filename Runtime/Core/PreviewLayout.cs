@@ -7,7 +7,7 @@ namespace GPUAnimBaker
     /// the camera looks along +z, tilted down by <see cref="Pitch"/> degrees, so screen-right is +x: the left
     /// object has the smaller x. Each object's pivot stands on y = 0 and turns about its own vertical axis.
     /// </summary>
-    public struct PreviewFrame
+    internal struct PreviewFrame
     {
         /// <summary>Pivot position of the left object (y is 0).</summary>
         public double LeftX, LeftZ;
@@ -34,7 +34,7 @@ namespace GPUAnimBaker
     /// symmetric even when the baked bounds (every frame of every clip) and the source's (one pose) differ.
     /// The camera stands back just far enough for both spheres to fit the view, times <see cref="Margin"/>.
     /// </summary>
-    public static class PreviewLayout
+    internal static class PreviewLayout
     {
         /// <summary>Space between the two spheres, as a fraction of the slot radius.</summary>
         public const double Gap = 0.25;

@@ -9,7 +9,7 @@ namespace GPUAnimBaker
     /// with Read/Write disabled (Unity 6 manual, "Configure vertex compression"). So a mesh whose uv3
     /// values (vertex id 0 .. vertices - 1, copy index 0 .. copies - 1) go past 2048 is saved readable.
     /// </summary>
-    public static class Readability
+    internal static class Readability
     {
         /// <summary>Largest whole number from which every smaller one is exact in half floats: 0 .. 2048.</summary>
         public const int HalfExactIntegers = 2048;

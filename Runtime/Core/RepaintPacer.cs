@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>Lets a repaint through at most <see cref="PerSecond"/> times a second of a clock in seconds.</summary>
-    public sealed class RepaintPacer
+    internal sealed class RepaintPacer
     {
         double last = double.NegativeInfinity;
 
@@ -30,7 +30,7 @@ namespace GPUAnimBaker
     /// repaints then). Which renderers the scenes hold is searched again only after the hierarchy changed,
     /// and at most once per <see cref="RescanInterval"/> seconds however often it changes, never every tick.
     /// </summary>
-    public sealed class SceneRepaintPolicy
+    internal sealed class SceneRepaintPolicy
     {
         public const double DefaultPerSecond = 30.0;
         public const double DefaultRescanInterval = 0.5;

@@ -7,7 +7,7 @@ namespace GPUAnimBaker
     /// (x, z) travel from the clip's start to its end, spread evenly over the clip: the sway within a
     /// cycle and every height (a jump's, a walk's bob) stay, and a looping clip ends where it starts.
     /// </summary>
-    public static class RootTravel
+    internal static class RootTravel
     {
         /// <summary>
         /// The offset (x, z, in the root's space) to subtract from every vertex of the frame at

@@ -11,7 +11,7 @@ namespace GPUAnimBaker
     /// session's end destroys its own. Engine-free, so the Play-session lifecycle is tested under
     /// mono (Tests/Core/RunnerSessionsTests.cs); GPUAnimPlayerRunner is the Unity glue.
     /// </summary>
-    public static class RunnerSessions
+    internal static class RunnerSessions
     {
         /// <summary>
         /// At the start of a session (RuntimeInitializeLoadType.SubsystemRegistration): destroys each

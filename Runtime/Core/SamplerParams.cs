@@ -28,7 +28,7 @@ namespace GPUAnimBaker
         /// Uniform mode (the seed's): one scale, the largest extent, and an offset that centres
         /// the bounds in 0..1. A model that never moves gets scale 0 and decodes to its centre.
         /// </summary>
-        public static SamplerParams Uniform(Bounds3 bounds)
+        internal static SamplerParams Uniform(Bounds3 bounds)
         {
             RequireBounds(bounds);
             var s = Math.Max(bounds.Size(0), Math.Max(bounds.Size(1), bounds.Size(2)));
@@ -41,7 +41,7 @@ namespace GPUAnimBaker
         }
 
         /// <summary>Per-axis mode: offset = min, scale = extent on each axis (0 on a flat axis).</summary>
-        public static SamplerParams PerAxis(Bounds3 bounds)
+        internal static SamplerParams PerAxis(Bounds3 bounds)
         {
             RequireBounds(bounds);
             return new SamplerParams(
@@ -50,7 +50,7 @@ namespace GPUAnimBaker
         }
 
         /// <summary>The params a precision mode uses for these bounds.</summary>
-        public static SamplerParams For(Precision precision, Bounds3 bounds)
+        internal static SamplerParams For(Precision precision, Bounds3 bounds)
         {
             switch (precision)
             {
@@ -71,7 +71,7 @@ namespace GPUAnimBaker
         }
 
         /// <summary>Coordinate for a stored value in 0..1.</summary>
-        public double Denormalize(int axis, double stored) => stored * Scale(axis) + Offset(axis);
+        public double FromStored(int axis, double stored) => stored * Scale(axis) + Offset(axis);
 
         /// <summary><c>_SamplerParams</c>: offset xyz, and the uniform scale in w (1 in per-axis modes).</summary>
         public void ToShaderParams(Precision precision, out float x, out float y, out float z, out float w)

@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>Names of the package's shaders (Shaders/), for Shader.Find and the command line.</summary>
-    public static class ShaderNames
+    internal static class ShaderNames
     {
         /// <summary>Shaders/GPUAnimUnlit.shader, Built-in Render Pipeline: the default for baked materials.</summary>
         public const string Unlit = "GPUAnimBaker/Unlit";

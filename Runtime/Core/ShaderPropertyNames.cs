@@ -56,7 +56,7 @@ namespace GPUAnimBaker
     }
 
     /// <summary>Shader keywords a bake decides (the inspector sets the others).</summary>
-    public static class ShaderKeywords
+    internal static class ShaderKeywords
     {
         /// <summary>The keyword of a precision mode; exactly one is enabled on a material.</summary>
         public static string Of(Precision precision) => MapEncoding.Of(precision).Keyword;

@@ -8,7 +8,7 @@ namespace GPUAnimBaker
     /// levels), so the same model would bake differently on two machines. The bake therefore sets
     /// Auto renderers to 4 bones and keeps a quality the model sets itself.
     /// </summary>
-    public static class SkinningRule
+    internal static class SkinningRule
     {
         /// <summary>Unity's SkinQuality.Auto.</summary>
         public const int Auto = 0;

@@ -25,7 +25,7 @@ namespace GPUAnimBaker.Tests
                     for (var f = 0; f < 2; f++) clip.Normals.Add(new[] { 0f, 0f, 1f, 0f, 1f, 0f, 1f, 0f, 0f });
                 input.Clips.Add(clip);
             }
-            return BundleManifest.ToJson(input, Baker.Bake(input));
+            return BundleManifest.ToJson(input, MapEncoder.Encode(input));
         }
 
         [Test]

@@ -42,7 +42,7 @@ namespace GPUAnimBaker.Tests
         {
             var input = Input(Precision.Rgb24x2);
             var outDir = Path.Combine(root, "Fox");
-            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
+            BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng);
             Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGB24x2_Hi.png", "Fox_Run_AnimMap_RGB24x2_Lo.png", "manifest.json", "reference" },
                 Listing(outDir));
             Assert.AreEqual("v 1 1 2\nv 3.25 -4 6\n", File.ReadAllText(Path.Combine(outDir, "reference/Run/0001.obj")));
@@ -55,7 +55,7 @@ namespace GPUAnimBaker.Tests
         {
             var input = Input(Precision.Half);
             var outDir = Path.Combine(root, "Fox");
-            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
+            BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng);
             Assert.IsTrue(File.Exists(Path.Combine(outDir, "Fox_Run_AnimMap_RGBAHalf.npy")));
         }
 
@@ -64,7 +64,7 @@ namespace GPUAnimBaker.Tests
         {
             var input = Input(Precision.Rgb24);
             var outDir = Path.Combine(root, "Fox");
-            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng, (c, f, path) => File.WriteAllText(path, $"# clip {c} frame {f}\n"));
+            BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng, (c, f, path) => File.WriteAllText(path, $"# clip {c} frame {f}\n"));
             Assert.AreEqual("# clip 0 frame 1\n", File.ReadAllText(Path.Combine(outDir, "reference/Run/0001.obj")));
         }
 
@@ -73,9 +73,9 @@ namespace GPUAnimBaker.Tests
         {
             var outDir = Path.Combine(root, "Fox");
             var input = Input(Precision.Rgb24);
-            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
+            BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng);
             input = Input(Precision.Half);
-            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
+            BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng);
             Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGBAHalf.npy", "manifest.json", "reference" }, Listing(outDir));
         }
 
@@ -86,7 +86,7 @@ namespace GPUAnimBaker.Tests
             Directory.CreateDirectory(outDir);
             File.WriteAllText(Path.Combine(outDir, "notes.txt"), "my work");
             var input = Input(Precision.Rgb24);
-            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng));
+            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng));
             StringAssert.Contains("holds no bundle", e.Message);
             Assert.AreEqual(new[] { "notes.txt" }, Listing(outDir));
         }
@@ -95,7 +95,7 @@ namespace GPUAnimBaker.Tests
         public void Write_ParentMissing_Throws()
         {
             var input = Input(Precision.Rgb24);
-            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(Path.Combine(root, "no/such/Fox"), input, Baker.Bake(input), FakePng));
+            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(Path.Combine(root, "no/such/Fox"), input, MapEncoder.Encode(input), FakePng));
             StringAssert.Contains("parent does not exist", e.Message);
         }
 
@@ -116,7 +116,7 @@ namespace GPUAnimBaker.Tests
             return input;
         }
 
-        static void Bake(string outDir, BakeInput input) => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng);
+        static void Bake(string outDir, BakeInput input) => BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng);
 
         [Test]
         public void Write_ReBake_KeepsEveryFileTheEarlierManifestDoesNotList()
@@ -195,7 +195,7 @@ namespace GPUAnimBaker.Tests
             var before = Tree(outDir);
             var manifest = File.ReadAllText(Path.Combine(outDir, "manifest.json"));
             var input = Frames(4);
-            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng,
+            var e = Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng,
                 (c, f, path) => { if (f == 2) throw new IOException("Disk full"); File.WriteAllText(path, "v 0 0 0\n"); }));
             StringAssert.Contains("the disk is full", e.Message);
             Assert.AreEqual(before, Tree(outDir));
@@ -207,7 +207,7 @@ namespace GPUAnimBaker.Tests
         {
             var outDir = Path.Combine(root, "Fox");
             var input = Frames(2);
-            Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng,
+            Assert.Throws<BakeException>(() => BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng,
                 (c, f, path) => throw new UnauthorizedAccessException("denied")));
             Assert.AreEqual(new string[0], Listing(root));
         }
@@ -219,7 +219,7 @@ namespace GPUAnimBaker.Tests
             Directory.CreateDirectory(outDir);
             string staged = null;
             var input = Frames(1);
-            BundleWriter.Write(outDir, input, Baker.Bake(input), FakePng, (c, f, path) =>
+            BundleWriter.Write(outDir, input, MapEncoder.Encode(input), FakePng, (c, f, path) =>
             {
                 staged = path;
                 File.WriteAllText(path, "v 0 0 0\n");

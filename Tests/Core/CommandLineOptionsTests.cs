@@ -35,8 +35,8 @@ namespace GPUAnimBaker.Tests
             Assert.AreEqual(Layout.Atlas, options.Settings.Layout);
             Assert.AreEqual(1024, options.Settings.MaxWidth);
             Assert.AreEqual(3, options.Mesh.Copies);
-            Assert.AreEqual(-1f, options.Mesh.TrailOffsetX);
-            Assert.AreEqual(0.5f, options.Mesh.TrailOffsetZ);
+            Assert.AreEqual(-1f, options.Mesh.MaxOffsetStepX);
+            Assert.AreEqual(0.5f, options.Mesh.MaxOffsetStepZ);
             Assert.AreEqual(MeshChannels.Normals | MeshChannels.Uv, options.Mesh.Keep);
             Assert.AreEqual(30f, options.SampleRate);
             Assert.IsFalse(options.Mesh.Allow32BitIndices);

@@ -85,12 +85,12 @@ namespace GPUAnimBaker.Tests
             clip.FrameSources.Add("frames/Run/0000.obj");
             clip.FrameSources.Add("frames/Run/0001.obj");
             input.Clips.Add(clip);
-            var e = Assert.Throws<BakeException>(() => Baker.Bake(input));
+            var e = Assert.Throws<BakeException>(() => MapEncoder.Encode(input));
             Assert.AreEqual("frames/Run/0001.obj", e.Subject);
             StringAssert.StartsWith("vertex 3 has y = 1E+30, ", e.Message);
             StringAssert.Contains("--allow-far-vertices", e.Message);
             input.Settings.AllowFarVertices = true;
-            var result = Baker.Bake(input);
+            var result = MapEncoder.Encode(input);
             StringAssert.Contains("\"allowFarVertices\": true", BundleManifest.ToJson(input, result));
         }
     }

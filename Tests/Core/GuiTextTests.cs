@@ -19,10 +19,12 @@ namespace GPUAnimBaker.Tests
         static readonly GuiLanguage[] Languages = { GuiLanguage.English, GuiLanguage.ChineseSimplified };
 
         // String literals of the bake window that are not GuiText keys, each for a reason: the menu path
-        // (Unity's menus are English), the product name (window and dialog titles), and separators.
+        // (Unity's menus are English), the product name (window and dialog titles), separators, and a
+        // field's former name (FormerlySerializedAs).
         static readonly string[] NotLabels =
         {
-            "Tools/GPU Anim Baker/Bake Window", "Tools/GPU Anim Baker/Preview Window", "GPU Anim Baker", "GPU Anim Preview", "", "\\n"
+            "Tools/GPU Anim Baker/Bake Window", "Tools/GPU Anim Baker/Preview Window", "GPU Anim Baker", "GPU Anim Preview", "", "\\n",
+            "trailOffset"
         };
 
         // Console lines stay English, like every log of the package.

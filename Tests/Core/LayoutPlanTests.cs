@@ -144,7 +144,7 @@ namespace GPUAnimBaker.Tests
         [TestCase("a\U0001F600b", ExpectedResult = "a_b")]
         [TestCase("\U00020000x", ExpectedResult = "\U00020000x")]
         [TestCase("tab\tnul\0", ExpectedResult = "tab_nul_")]
-        public string Sanitize_KeepsLettersAndDigitsOfAnyScript(string name) => FileNames.Sanitize(name);
+        public string Sanitize_KeepsLettersAndDigitsOfAnyScript(string name) => OutputNames.Sanitize(name);
 
         [Test]
         public void Create_TwoChineseClipNamesOfOneLength_DoNotCollide()

@@ -32,8 +32,8 @@ namespace GPUAnimBaker.Tests
         public void TheFactsOfEachEncoding()
         {
             Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGB24x2_Hi.png", "Fox_Run_AnimMap_RGB24x2_Lo.png" },
-                FileNames.MapFiles("Fox_Run_AnimMap_RGB24x2", Precision.Rgb24x2));
-            Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGBAHalf.npy" }, FileNames.MapFiles("Fox_Run_AnimMap_RGBAHalf", Precision.Half));
+                OutputNames.MapFiles("Fox_Run_AnimMap_RGB24x2", Precision.Rgb24x2));
+            Assert.AreEqual(new[] { "Fox_Run_AnimMap_RGBAHalf.npy" }, OutputNames.MapFiles("Fox_Run_AnimMap_RGBAHalf", Precision.Half));
             Assert.AreEqual(4, MapEncoding.Of(Precision.Rgb24).GpuBytesPerTexel, "RGB24 loads as RGBA32 on most GPUs");
             Assert.AreEqual(3, MapEncoding.Of(Precision.Rgb24).StoredBytesPerTexel);
             Assert.AreEqual(8, MapEncoding.Of(Precision.Half).GpuBytesPerTexel);

@@ -151,9 +151,9 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void Build_BoundsHoldEveryFrameAndTrailOffset()
+        public void Build_BoundsHoldEveryFrameAndOffsetStep()
         {
-            var settings = new MeshBuildSettings { Copies = 3, TrailOffsetX = -2f, TrailOffsetZ = 0.5f };
+            var settings = new MeshBuildSettings { Copies = 3, MaxOffsetStepX = -2f, MaxOffsetStepZ = 0.5f };
             var mesh = Build(new[] { Part("A", 3, 0) }, settings, Box(-1, 1));
             Assert.AreEqual(-5.0, mesh.Bounds.MinX, 1e-6);
             Assert.AreEqual(1.0, mesh.Bounds.MaxX, 1e-6);
@@ -165,7 +165,7 @@ namespace GPUAnimBaker.Tests
         [Test]
         public void Build_NoTrail_BoundsAreTheAnimationBounds()
         {
-            var mesh = Build(new[] { Part("A", 3, 0) }, new MeshBuildSettings { TrailOffsetX = 100f }, Box(-3, 4));
+            var mesh = Build(new[] { Part("A", 3, 0) }, new MeshBuildSettings { MaxOffsetStepX = 100f }, Box(-3, 4));
             Assert.AreEqual(-3.0, mesh.Bounds.MinX);
             Assert.AreEqual(4.0, mesh.Bounds.MaxX);
         }

@@ -26,7 +26,7 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void Plan_NamesCarryPurposeAndSettings()
+        public void All_NamesCarryPurposeAndSettings()
         {
             var assets = OutputNames.All("Assets/Models/Fox.fbx", Layout(Precision.Rgb24x2, GPUAnimBaker.Layout.PerClip), 3, new[] { "Body", "Eyes" });
             var paths = assets.ConvertAll(a => a.Path);
@@ -50,7 +50,7 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void Plan_AtlasOneCopy_OneMapAndAPlainMeshName()
+        public void All_AtlasOneCopy_OneMapAndAPlainMeshName()
         {
             var assets = OutputNames.All("Assets/Fox.fbx", Layout(Precision.Half, GPUAnimBaker.Layout.Atlas), 1, new[] { "Body" });
             Assert.AreEqual("Assets/Fox/Fox_Atlas_AnimMap_RGBAHalf.asset", assets[0].Path);
@@ -58,7 +58,7 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void Plan_PrefabDataAndMaterialNamesDoNotChangeWithSettings()
+        public void All_PrefabDataAndMaterialNamesDoNotChangeWithSettings()
         {
             var a = OutputNames.All("Assets/Fox.fbx", Layout(Precision.Rgb24, GPUAnimBaker.Layout.Atlas), 1, new[] { "Body" });
             var b = OutputNames.All("Assets/Fox.fbx", Layout(Precision.Half, GPUAnimBaker.Layout.PerClip), 4, new[] { "Body" });

@@ -45,7 +45,7 @@ namespace GPUAnimBaker.Tests
             var flat = SamplerParams.PerAxis(BoundsOf(0f, 5f, 0f, 1f, 5f, 2f));
             Assert.AreEqual(0f, flat.ScaleY);
             Assert.AreEqual(0.0, flat.ToStored(1, 5.0));
-            Assert.AreEqual(5.0, flat.Denormalize(1, flat.ToStored(1, 5.0)));
+            Assert.AreEqual(5.0, flat.FromStored(1, flat.ToStored(1, 5.0)));
 
             var still = SamplerParams.Uniform(BoundsOf(2f, 3f, 4f));
             for (var axis = 0; axis < 3; axis++)
@@ -53,11 +53,11 @@ namespace GPUAnimBaker.Tests
                 Assert.AreEqual(0f, still.Scale(axis));
                 Assert.IsFalse(double.IsNaN(still.ToStored(axis, 3.0)));
             }
-            Assert.AreEqual(3.0, still.Denormalize(1, still.ToStored(1, 3.0)));
+            Assert.AreEqual(3.0, still.FromStored(1, still.ToStored(1, 3.0)));
         }
 
         [Test]
-        public void Normalize_ClampsOutsideTheBounds()
+        public void ToStored_ClampsOutsideTheBounds()
         {
             var p = SamplerParams.PerAxis(BoundsOf(0f, 0f, 0f, 1f, 1f, 1f));
             Assert.AreEqual(0.0, p.ToStored(0, -3.0));

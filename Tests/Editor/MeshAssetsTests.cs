@@ -26,7 +26,7 @@ namespace GPUAnimBaker.Editor.Tests
             part.Materials.Add(0);
             var bounds = new Bounds3 { MinX = -1, MinY = 0, MinZ = -1, MaxX = 1, MaxY = 2, MaxZ = 1 };
             return MeshBuilder.Build("Assets/Fox.fbx", new[] { part }, new float[3 * vertices], bounds,
-                new MeshBuildSettings { Copies = copies, Keep = keep, TrailOffsetY = 1f });
+                new MeshBuildSettings { Copies = copies, Keep = keep, MaxOffsetStepY = 1f });
         }
 
         [Test]

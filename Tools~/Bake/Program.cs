@@ -79,7 +79,7 @@ namespace GPUAnimBaker.Offline
             if (outDir == null) return UsageError("no output folder; pass --out DIR");
 
             var input = LoadJob(job, allowFar, out var referenceFiles);
-            var result = Baker.Bake(input);
+            var result = MapEncoder.Encode(input);
             BundleWriter.Write(outDir, input, result, PngWriter.EncodeRgb24, (c, f, path) => File.Copy(referenceFiles[c][f], path));
             Report(outDir, input, result);
             return ExitBaked;

@@ -237,11 +237,11 @@ namespace GPUAnimBaker.Samples.Demo.Tests
         }
 
         [Test]
-        public void TrailOffsetCoversEveryDriftInItsDirection()
+        public void MaxOffsetStepCoversEveryDriftInItsDirection()
         {
             // MeshBuilder grows the bounds by k x offset for copy k, in the offset's direction only:
             // every look's drift must point the same way as the trail offset and be no longer.
-            var offset = DemoLayout.TrailOffset();
+            var offset = DemoLayout.MaxOffsetStep();
             foreach (var r in DemoLayout.Recipes())
             {
                 var drift = new[] { r.OffsetX, r.OffsetY, r.OffsetZ };

@@ -47,11 +47,11 @@ namespace GPUAnimBaker.Samples.Demo
         };
 
         /// <summary>
-        /// The bake's trail offset, per axis: the largest offset per copy of any look, sign included,
+        /// The bake's largest offset step (<c>_OffsetStep</c>), per axis: the largest offset per copy of any look, sign included,
         /// because the mesh bounds grow by k x offset for copy k, in that direction only. Throws if two
         /// looks drift opposite ways along one axis, which one baked mesh's bounds cannot hold.
         /// </summary>
-        public static float[] TrailOffset()
+        public static float[] MaxOffsetStep()
         {
             var largest = new float[3];
             foreach (var r in Recipes())

@@ -97,10 +97,10 @@ namespace GPUAnimBaker.Samples.Demo
             AssetDatabase.SaveAssets();
 
             var crowd = GPUAnimBake.Bake(crowdSource);
-            var offset = DemoLayout.TrailOffset();
+            var offset = DemoLayout.MaxOffsetStep();
             var trail = GPUAnimBake.Bake(trailSource, null, new MeshBuildSettings
             {
-                Copies = DemoLayout.TrailCopies, TrailOffsetX = offset[0], TrailOffsetY = offset[1], TrailOffsetZ = offset[2]
+                Copies = DemoLayout.TrailCopies, MaxOffsetStepX = offset[0], MaxOffsetStepY = offset[1], MaxOffsetStepZ = offset[2]
             });
             var looks = SaveLookMaterials(trail);
             AssetDatabase.SaveAssets();

@@ -383,12 +383,12 @@ def _half_alpha(m: Manifest, index: int, files: Sequence[np.ndarray]) -> List[Fi
                     "the position with alpha 1")]
 
 
-# Unicode categories FileNames.Sanitize keeps: letters, combining marks and decimal digits.
+# Unicode categories OutputNames.Sanitize keeps: letters, combining marks and decimal digits.
 NAME_CATEGORIES = {"Lu", "Ll", "Lt", "Lm", "Lo", "Mn", "Mc", "Nd"}
 
 
 def sanitize(name: str) -> str:
-    """A name as the baker writes it in file names (FileNames.Sanitize): letters and digits of
+    """A name as the baker writes it in file names (OutputNames.Sanitize): letters and digits of
     any script, with their combining marks, and ``_ - .`` stay; every other character
     becomes ``_``."""
     safe = "".join(c if c in "_-." or unicodedata.category(c) in NAME_CATEGORIES else "_"

@@ -4,7 +4,7 @@ using System.Collections.Generic;
 namespace GPUAnimBaker
 {
     /// <summary>The maps of a bake, with the plan and sampler params that decode them.</summary>
-    public sealed class BakeResult
+    internal sealed class BakeResult
     {
         public LayoutPlan Plan;
         public SamplerParams SamplerParams;
@@ -15,10 +15,10 @@ namespace GPUAnimBaker
     }
 
     /// <summary>Turns sampled frames into maps. Engine-free: the Unity baker and the offline command both call it.</summary>
-    public static class Baker
+    internal static class MapEncoder
     {
         /// <summary>Validates <paramref name="input"/> and encodes every frame. Throws <see cref="BakeException"/> on bad input.</summary>
-        public static BakeResult Bake(BakeInput input)
+        public static BakeResult Encode(BakeInput input)
         {
             var vertexCount = Validate(input);
             var names = new List<string>();

@@ -3,7 +3,7 @@ using NUnit.Framework;
 
 namespace GPUAnimBaker.Tests
 {
-    public class BakerTests
+    public class MapEncoderTests
     {
         static ClipFrames Clip(string name, int frames, int vertices, float length = 1f)
         {
@@ -47,11 +47,11 @@ namespace GPUAnimBaker.Tests
         [TestCase(Precision.Rgb24, Layout.Atlas, 30)]
         [TestCase(Precision.Rgb24x2, Layout.PerClip, 30)]
         [TestCase(Precision.Half, Layout.Atlas, 5000)]
-        public void Bake_Normals_DecodeWithinTheBoundAtThePositionsTexel(Precision precision, Layout layout, int vertices)
+        public void Encode_Normals_DecodeWithinTheBoundAtThePositionsTexel(Precision precision, Layout layout, int vertices)
         {
             var input = Input(precision, layout, WithNormals(Clip("A", 3, vertices)), WithNormals(Clip("B", 2, vertices)));
             input.Settings.Normals = "oct24";
-            var result = Baker.Bake(input);
+            var result = MapEncoder.Encode(input);
             var worst = 0.0;
             for (var c = 0; c < 2; c++)
             {
@@ -76,9 +76,9 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void Bake_WithoutNormals_HasOnlyThePositionTextures()
+        public void Encode_WithoutNormals_HasOnlyThePositionTextures()
         {
-            var result = Baker.Bake(Input(Precision.Rgb24x2, Layout.Atlas, Clip("A", 2, 4)));
+            var result = MapEncoder.Encode(Input(Precision.Rgb24x2, Layout.Atlas, Clip("A", 2, 4)));
             Assert.IsNull(result.Plan.Normals);
             Assert.AreEqual(1, result.Plan.Maps[0].Textures.Length);
             Assert.AreEqual(2, result.Maps[0].Length);
@@ -91,11 +91,11 @@ namespace GPUAnimBaker.Tests
             input.Settings.Normals = "oct24";
             input.Clips[0].FrameSources.AddRange(new[] { "frames/A/0.obj", "frames/A/1.obj" });
             spoil(input);
-            return Assert.Throws<BakeException>(() => Baker.Bake(input));
+            return Assert.Throws<BakeException>(() => MapEncoder.Encode(input));
         }
 
         [Test]
-        public void Bake_BadNormals_AreRefusedNamingTheFrameAndTheFix()
+        public void Encode_BadNormals_AreRefusedNamingTheFrameAndTheFix()
         {
             StringAssert.Contains("has normals for 1 of its 2 frames", Refusal(i => i.Clips[0].Normals.RemoveAt(1)).Message);
             StringAssert.Contains("has 3 normals for 4 vertices", Refusal(i => i.Clips[0].Normals[1] = new float[9]).Message);
@@ -109,10 +109,10 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void Bake_AtlasRgb24_DecodesEveryFrameWithinHalfAStep()
+        public void Encode_AtlasRgb24_DecodesEveryFrameWithinHalfAStep()
         {
             var input = Input(Precision.Rgb24, Layout.Atlas, Clip("A", 4, 30), Clip("B", 3, 30));
-            var result = Baker.Bake(input);
+            var result = MapEncoder.Encode(input);
             var p = result.SamplerParams;
             var bound = 0.5 * p.ScaleX / 255;
             for (var c = 0; c < 2; c++)
@@ -130,23 +130,23 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
-        public void Bake_BoundsCoverEveryClip()
+        public void Encode_BoundsCoverEveryClip()
         {
             var a = Clip("A", 2, 4);
             var b = Clip("B", 2, 4);
             b.Positions[1][0] = 100f;
-            var result = Baker.Bake(Input(Precision.Rgb24Axis, Layout.PerClip, a, b));
+            var result = MapEncoder.Encode(Input(Precision.Rgb24Axis, Layout.PerClip, a, b));
             Assert.AreEqual(100.0, result.Bounds.MaxX);
             Assert.AreEqual(2, result.Maps.Length);
         }
 
         [Test]
-        public void Bake_DifferentVertexCounts_ThrowsNamingTheFrame()
+        public void Encode_DifferentVertexCounts_ThrowsNamingTheFrame()
         {
             var clip = Clip("Run", 3, 10);
             clip.Positions[2] = new float[27];
             for (var f = 0; f < 3; f++) clip.FrameSources.Add($"frames/{f:D4}.obj");
-            var e = Assert.Throws<BakeException>(() => Baker.Bake(Input(Precision.Rgb24, Layout.Atlas, clip)));
+            var e = Assert.Throws<BakeException>(() => MapEncoder.Encode(Input(Precision.Rgb24, Layout.Atlas, clip)));
             Assert.AreEqual("frames/0002.obj", e.Subject);
             StringAssert.Contains("9 vertices", e.Message);
             StringAssert.Contains("frames/0000.obj has 10", e.Message);
@@ -154,45 +154,45 @@ namespace GPUAnimBaker.Tests
 
         [TestCase(float.NaN)]
         [TestCase(float.PositiveInfinity)]
-        public void Bake_NonFiniteCoordinate_ThrowsNamingTheVertex(float value)
+        public void Encode_NonFiniteCoordinate_ThrowsNamingTheVertex(float value)
         {
             var clip = Clip("Run", 2, 10);
             clip.Positions[1][13] = value;
-            var e = Assert.Throws<BakeException>(() => Baker.Bake(Input(Precision.Rgb24, Layout.Atlas, clip)));
+            var e = Assert.Throws<BakeException>(() => MapEncoder.Encode(Input(Precision.Rgb24, Layout.Atlas, clip)));
             Assert.AreEqual("clip 'Run' frame 1", e.Subject);
             StringAssert.Contains("vertex 4", e.Message);
         }
 
         [Test]
-        public void Bake_ZeroLengthClip_Throws()
+        public void Encode_ZeroLengthClip_Throws()
         {
-            var e = Assert.Throws<BakeException>(() => Baker.Bake(Input(Precision.Rgb24, Layout.Atlas, Clip("Pose", 2, 4, 0f))));
+            var e = Assert.Throws<BakeException>(() => MapEncoder.Encode(Input(Precision.Rgb24, Layout.Atlas, Clip("Pose", 2, 4, 0f))));
             StringAssert.Contains("greater than 0", e.Message);
         }
 
         [Test]
-        public void Bake_NoClips_Throws()
+        public void Encode_NoClips_Throws()
         {
-            Assert.Throws<BakeException>(() => Baker.Bake(Input(Precision.Rgb24, Layout.Atlas)));
+            Assert.Throws<BakeException>(() => MapEncoder.Encode(Input(Precision.Rgb24, Layout.Atlas)));
         }
 
         [Test]
-        public void Bake_HalfBeyondRange_SuggestsAnotherMode()
+        public void Encode_HalfBeyondRange_SuggestsAnotherMode()
         {
             var clip = Clip("Run", 1, 2);
             clip.Positions[0][0] = 70000f;
-            var e = Assert.Throws<BakeException>(() => Baker.Bake(Input(Precision.Half, Layout.Atlas, clip)));
+            var e = Assert.Throws<BakeException>(() => MapEncoder.Encode(Input(Precision.Half, Layout.Atlas, clip)));
             StringAssert.Contains("rgb24", e.Message);
-            Assert.DoesNotThrow(() => Baker.Bake(Input(Precision.Rgb24, Layout.Atlas, clip)));
+            Assert.DoesNotThrow(() => MapEncoder.Encode(Input(Precision.Rgb24, Layout.Atlas, clip)));
         }
 
         [Test]
-        public void Bake_StillModel_AllStoredZeroNoNaN()
+        public void Encode_StillModel_AllStoredZeroNoNaN()
         {
             var clip = new ClipFrames { Name = "Idle", Length = 1f };
             clip.Positions.Add(new[] { 1f, 2f, 3f });
             clip.Positions.Add(new[] { 1f, 2f, 3f });
-            var result = Baker.Bake(Input(Precision.Rgb24x2, Layout.Atlas, clip));
+            var result = MapEncoder.Encode(Input(Precision.Rgb24x2, Layout.Atlas, clip));
             Assert.AreEqual(new byte[6], result.Maps[0][0]);
             Assert.AreEqual(2f, result.SamplerParams.OffsetY);
         }
