@@ -34,10 +34,9 @@ from typing import Dict, Iterable, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .check import BundleReport
-from .manifest import Manifest
+from .manifest import PRECISIONS, Manifest
 from .reference import load_reference
 
-PRECISIONS = ("rgb24", "rgb24-axis", "rgb24x2", "half")
 BYTES_PER_TEXEL = {"RGB24": 3, "RGBAHalf": 8}  # per file of a map set
 MIB = 1 << 20
 LIFE_SIZE_MM = 1000.0  # the life-size table: the model scaled to 1.0 m long

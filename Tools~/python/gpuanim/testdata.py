@@ -22,6 +22,8 @@ from typing import List, Optional, Union
 
 import numpy as np
 
+from .manifest import LAYOUTS, PRECISIONS
+
 # A clip loops when its last frame is its first again, within this fraction of its
 # bounding box's largest extent: the data's evaluators agree within 4e-4 of the box
 # between keyframes, and a clip that does not loop ends several percent away.
@@ -135,8 +137,8 @@ def main(argv=None) -> int:
                                      description="Write a bake job (OBJ frames + job file) for a test asset.")
     parser.add_argument("asset", type=Path, help="asset folder with info.json and <clip>.npz")
     parser.add_argument("root", type=Path, help="folder for the frames and the job file")
-    parser.add_argument("--precision", default="rgb24", choices=["rgb24", "rgb24-axis", "rgb24x2", "half"])
-    parser.add_argument("--layout", default="atlas", choices=["per-clip", "atlas"])
+    parser.add_argument("--precision", default="rgb24", choices=PRECISIONS)
+    parser.add_argument("--layout", default="atlas", choices=LAYOUTS)
     parser.add_argument("--max-width", type=int, default=2048)
     parser.add_argument("--normals", nargs="?", const=True, default=None, metavar="ENCODING",
                         help="write a vn line per vertex from the npz normals and the job key "
