@@ -46,7 +46,8 @@ namespace GPUAnimBaker.Editor
                         }
                         else
                         {
-                            materials[output.Index] = MaterialBuilder.Create(job.Shader, job.Source.Materials[output.Index], name);
+                            materials[output.Index] = MaterialBuilder.Create(job.Shader, job.Source.Materials[output.Index], name,
+                                NormalMapRule.CopyFromSource(job.Request.Settings.Normals, job.Request.Mesh.Keep));
                             AssetDatabase.CreateAsset(materials[output.Index], output.Path);
                         }
                         break;

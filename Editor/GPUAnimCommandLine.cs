@@ -19,7 +19,7 @@ namespace GPUAnimBaker.Editor
                 var options = CommandLineOptions.Parse(Environment.GetCommandLineArgs());
                 var shader = ShaderDefaults.Choose(options.ShaderName);
                 if (shader == null)
-                    throw new BakeException(options.ShaderName, $"no shader of this name; pass -gpuanim-shader {ShaderNames.Unlit} or {ShaderNames.UrpUnlit}");
+                    throw new BakeException(options.ShaderName, $"no shader of this name; pass -gpuanim-shader {ShaderNames.Unlit}, {ShaderNames.Lit}, {ShaderNames.UrpUnlit} or {ShaderNames.UrpLit}");
                 options.Settings.Normals = NormalsRule.Resolve(options.Normals, ShaderDefaults.ReadsNormals(shader));
                 var failures = BatchBaker.BakeAll(options.Models, options.Settings, options.Mesh, options.SampleRate, shader,
                     options.ExportFolder, options.Normalize);

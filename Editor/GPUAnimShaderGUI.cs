@@ -57,11 +57,34 @@ namespace GPUAnimBaker.Editor
             }
 
             EditorGUILayout.LabelField(T("title"), EditorStyles.boldLabel);
+            DrawLighting(materialEditor, materials);
             DrawModes(materialEditor, materials);
-            DrawColor(materialEditor, properties);
+            DrawColor(materialEditor, materials, properties);
             DrawAnimation(materialEditor, materials, properties);
             DrawAfterimage(materialEditor, materials, properties);
             DrawButtons(materialEditor, materials);
+        }
+
+        /// <summary>Lit or unlit: switches each package material to its pipeline's other shader, keeping every setting.</summary>
+        void DrawLighting(MaterialEditor editor, Material[] materials)
+        {
+            if (!materials.All(m => ShaderNames.IsPackageShader(m.shader.name))) return;
+            var lit = ShaderNames.IsLit(materials[0].shader.name);
+            var picked = Popup(T("lighting"), lit ? 1 : 0, materials.Any(m => ShaderNames.IsLit(m.shader.name) != lit),
+                GuiText.Options<ShaderLighting>("lighting", language));
+            if (picked < 0) return;
+            editor.RegisterPropertyChangeUndo("GPU Anim material lighting");
+            foreach (var material in materials)
+            {
+                var target = Shader.Find(ShaderNames.WithLighting(material.shader.name, picked == (int)ShaderLighting.Lit));
+                if (target == null || target == material.shader) continue;
+                var settings = GPUAnimMaterials.ReadSettings(material);
+                material.shader = target;
+                settings.NormalMap = NormalMapRule.Applies(material.HasProperty(ShaderPropertyNames.BumpMap),
+                    material.HasProperty(ShaderPropertyNames.BumpMap) && material.GetTexture(ShaderPropertyNames.BumpMap) != null,
+                    material.HasProperty(ShaderPropertyNames.AnimNormalMap) && material.GetTexture(ShaderPropertyNames.AnimNormalMap) != null);
+                GPUAnimMaterials.ApplySettings(material, settings);
+            }
         }
 
         void DrawModes(MaterialEditor editor, Material[] materials)
@@ -115,7 +138,7 @@ namespace GPUAnimBaker.Editor
             }
         }
 
-        void DrawColor(MaterialEditor editor, MaterialProperty[] properties)
+        void DrawColor(MaterialEditor editor, Material[] materials, MaterialProperty[] properties)
         {
             var mainTex = FindProperty("_MainTex", properties, true);
             var color = FindProperty("_Color", properties, true);
@@ -127,6 +150,21 @@ namespace GPUAnimBaker.Editor
             if (EditorGUI.EndChangeCheck()) color.colorValue = new Color(tint.r, tint.g, tint.b, opacity);
             EditorGUI.showMixedValue = false;
             editor.TextureScaleOffsetProperty(mainTex);
+            var animNormals = FindProperty(ShaderPropertyNames.AnimNormalMap, properties, false);
+            if (animNormals == null) return;
+            // Lit shaders: the baked normals, and the artist's normal map turned with them.
+            if (!animNormals.hasMixedValue && animNormals.textureValue == null) EditorGUILayout.HelpBox(T("noAnimNormals"), MessageType.Warning);
+            var bump = FindProperty(ShaderPropertyNames.BumpMap, properties, true);
+            editor.TexturePropertySingleLine(new GUIContent(T("normalMap"), T("normalMapNeeds")), bump, FindProperty(ShaderPropertyNames.BumpScale, properties, true));
+            foreach (var material in materials)
+            {
+                var settings = GPUAnimMaterials.ReadSettings(material);
+                var wanted = NormalMapRule.Applies(true, material.GetTexture(ShaderPropertyNames.BumpMap) != null,
+                    material.GetTexture(ShaderPropertyNames.AnimNormalMap) != null);
+                if (settings.NormalMap == wanted) continue;
+                settings.NormalMap = wanted;
+                GPUAnimMaterials.ApplySettings(material, settings);
+            }
         }
 
         void DrawAnimation(MaterialEditor editor, Material[] materials, MaterialProperty[] properties)

@@ -10,8 +10,12 @@ namespace GPUAnimBaker.Editor
         const string TargetTexture = "_MainTex";
         const string TargetColor = "_Color";
 
-        /// <summary>A new material with <paramref name="shader"/> that keeps the source's colour texture and colour.</summary>
-        public static Material Create(Shader shader, Material source, string name)
+        /// <summary>
+        /// A new material with <paramref name="shader"/> that keeps the source's colour texture and colour, and with
+        /// <paramref name="normalMap"/> (<see cref="NormalMapRule.CopyFromSource"/>) its normal map and strength
+        /// (Standard's and URP Lit's <c>_BumpMap</c>, <c>_BumpScale</c>), where the shader has them.
+        /// </summary>
+        public static Material Create(Shader shader, Material source, string name, bool normalMap)
         {
             // Instancing on: every player has a property block, which keeps it out of the SRP Batcher.
             var material = new Material(shader) { name = name, enableInstancing = true };
@@ -29,6 +33,15 @@ namespace GPUAnimBaker.Editor
                 if (!source.HasProperty(property) || !material.HasProperty(TargetColor)) continue;
                 material.SetColor(TargetColor, source.GetColor(property));
                 break;
+            }
+            if (normalMap && source.HasProperty(ShaderPropertyNames.BumpMap) && material.HasProperty(ShaderPropertyNames.BumpMap))
+            {
+                var bump = source.GetTexture(ShaderPropertyNames.BumpMap);
+                material.SetTexture(ShaderPropertyNames.BumpMap, bump);
+                material.SetTextureScale(ShaderPropertyNames.BumpMap, source.GetTextureScale(ShaderPropertyNames.BumpMap));
+                material.SetTextureOffset(ShaderPropertyNames.BumpMap, source.GetTextureOffset(ShaderPropertyNames.BumpMap));
+                if (source.HasProperty(ShaderPropertyNames.BumpScale))
+                    material.SetFloat(ShaderPropertyNames.BumpScale, source.GetFloat(ShaderPropertyNames.BumpScale));
             }
             return material;
         }

@@ -65,6 +65,12 @@ namespace GPUAnimBaker
             var maps = data.Maps[row.Map];
             material.SetTexture(GPUAnimPropertyIds.AnimMap, maps.Map);
             material.SetTexture(GPUAnimPropertyIds.AnimMapLow, maps.Low);
+            // Lit shaders: the baked normals, or flat shading where the bake stored none.
+            if (material.HasProperty(GPUAnimPropertyIds.AnimNormalMap))
+            {
+                material.SetTexture(GPUAnimPropertyIds.AnimNormalMap, maps.Normals);
+                material.SetFloat(GPUAnimPropertyIds.HasAnimNormals, maps.Normals != null ? 1f : 0f);
+            }
             SetSamplerParams(material, data.Precision, data.SamplerParams);
             material.SetVector(GPUAnimPropertyIds.AnimClip, row.ShaderVector);
             material.SetFloat(GPUAnimPropertyIds.AnimLength, row.Length);
@@ -72,6 +78,8 @@ namespace GPUAnimBaker
             // Keep what an artist chose on a re-baked material; a new one gets a consistent set.
             var settings = MaterialSetup.IsConsistent(material.shaderKeywords) ? ReadSettings(material) : MaterialSetup.DefaultsFor(data.Copies, data.Precision);
             settings.Precision = data.Precision;
+            settings.NormalMap = NormalMapRule.Applies(material.HasProperty(GPUAnimPropertyIds.BumpMap),
+                material.HasProperty(GPUAnimPropertyIds.BumpMap) && material.GetTexture(GPUAnimPropertyIds.BumpMap) != null, maps.Normals != null);
             ApplySettings(material, settings);
         }
     }

@@ -33,4 +33,38 @@ GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
     return GPUAnimAnimateVertexAt(uv3, _GPUAnimTime);
 }
 
+#if defined(GPUANIM_NORMALS)
+// The lit shaders (their inputs define GPUANIM_NORMALS and declare _AnimNormalMap and
+// _HasAnimNormals): the animated model-space normal at clock time `now`, at the same moment as
+// GPUAnimAnimateVertexAt (afterimage copy, cross-fade); (0, 0, 0) when the bake stored no
+// normals (_HasAnimNormals 0), for which the passes use the triangle's own (flat) normal.
+float3 GPUAnimAnimateNormalAt(float2 uv3, float now)
+{
+    float4 timeFrom = GPUANIM_INSTANCE(_AnimTimeFrom);
+    GPUAnimPlayback to = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClip), GPUANIM_INSTANCE(_AnimLength),
+        GPUANIM_INSTANCE(_AnimTime));
+    GPUAnimPlayback from = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClipFrom), timeFrom.w,
+        float4(timeFrom.xyz, -1.0));
+    float3 normal = GPUAnimAnimateNormal(_AnimNormalMap, sampler_GPUAnim_PointClamp, _AnimMap_TexelSize, uv3, now,
+        to, from, GPUANIM_INSTANCE(_AnimFade), float4(_CopyCount, _FadeStep, _AnimStep, 0.0), _OffsetStep.xyz,
+        GPUANIM_PLAY_MODE, GPUANIM_DISPLAY_MODE);
+    return _HasAnimNormals > 0.5 ? normal : float3(0.0, 0.0, 0.0);
+}
+
+// The animated normal this frame.
+float3 GPUAnimAnimateNormalOS(float2 uv3)
+{
+    return GPUAnimAnimateNormalAt(uv3, _GPUAnimTime);
+}
+
+// The triangle's own normal from the screen derivatives of its world position, turned towards
+// the camera: what a lit pass draws when the bake stored no normals.
+float3 GPUAnimFlatNormalWS(float3 positionWS, float3 cameraPositionWS)
+{
+    float3 normal = cross(ddy(positionWS), ddx(positionWS));
+    normal *= rsqrt(max(dot(normal, normal), 1e-30));
+    return dot(normal, cameraPositionWS - positionWS) < 0.0 ? -normal : normal;
+}
+#endif
+
 #endif // GPUANIMBAKER_VERTEX_HLSL

@@ -30,6 +30,8 @@ namespace GPUAnimBaker
                 ? "Root motion: removed (the root's motion, and the root bone's travel), the clips play in place (move the instances yourself)"
                 : "Root motion: baked into the vertices (the bounds hold the whole path)");
             text.AppendLine(NormalsRule.Describe(request.Settings.Normals));
+            var normalMaps = NormalMapRule.Describe(request.Settings.Normals, request.Mesh.Keep);
+            if (normalMaps != null) text.AppendLine(normalMaps);
             text.AppendLine("Maps:");
             foreach (var map in layout.Maps)
                 foreach (var texture in map.Textures)

@@ -25,7 +25,7 @@ namespace GPUAnimBaker
             "  -gpuanim-16bit-only                     refuse meshes that need 32-bit indices\n" +
             "  -gpuanim-keep-readable                  keep the maps and the mesh readable from scripts (Read/Write) in players\n" +
             "  -gpuanim-allow-far-vertices             bake vertices the far-vertex rule refuses (Documentation~/bundle-format.md)\n" +
-            "  -gpuanim-shader NAME                    shader of the baked materials (default: GPUAnimBaker/Unlit, or GPUAnimBaker/URP/Unlit under URP)\n" +
+            "  -gpuanim-shader NAME                    shader of the baked materials (default: GPUAnimBaker/Unlit, or GPUAnimBaker/URP/Unlit under URP; the lit ones: GPUAnimBaker/Lit, GPUAnimBaker/URP/Lit)\n" +
             "  -gpuanim-normalize                      mark the models for the import rules and re-import them first\n" +
             "  -gpuanim-export FOLDER                  also write a validation bundle per model to FOLDER/<model> (outside Assets)\n" +
             "Every clip of each model is baked; a clip loops when its wrap mode or loop time says so.";

@@ -49,6 +49,9 @@ namespace GPUAnimBaker
         public Precision Precision = Precision.Rgb24;
         public ChannelMask ChannelMask = ChannelMask.RGBA;
 
+        /// <summary>Lit shaders: the artist's tangent-space normal map is applied (<see cref="MaterialSetup.NormalMapKeyword"/>).</summary>
+        public bool NormalMap;
+
         /// <summary>Render queue chosen by hand; -1 uses the blend mode's queue.</summary>
         public int RenderQueue = -1;
 

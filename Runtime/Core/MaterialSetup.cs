@@ -64,7 +64,12 @@ namespace GPUAnimBaker
         /// <summary>Whether a display mode draws afterimage copies (and needs a mesh baked with copies).</summary>
         public static bool HasCopies(AnimDisplayMode mode) => mode != AnimDisplayMode.Normal;
 
-        /// <summary>Whether the offset step moves the copies.</summary>
+        /// <summary>
+        /// The lit shaders' normal-map keyword (shader_feature_local), on when the material has a normal map
+        /// (<see cref="NormalMapRule"/>); an optional keyword, outside <see cref="KeywordGroups"/>.
+        /// </summary>
+        public const string NormalMapKeyword = "_NORMALMAP";
+
         /// <summary>
         /// The settings a new baked material starts with: the normal pose, opaque; or, for a mesh
         /// baked with afterimage copies, a continuous trail, alpha blended so the copies fade (in
@@ -77,6 +82,7 @@ namespace GPUAnimBaker
             Precision = precision
         };
 
+        /// <summary>Whether the offset step moves the copies.</summary>
         public static bool Drifts(AnimDisplayMode mode) => mode == AnimDisplayMode.TrailDrift || mode == AnimDisplayMode.TrailSkipDrift;
 
         public static MaterialState Apply(MaterialSettings settings)
@@ -86,6 +92,7 @@ namespace GPUAnimBaker
             Choose(state, Display, (int)settings.DisplayMode);
             Choose(state, Blend, (int)settings.BlendMode);
             Choose(state, ShaderKeywords.AllPrecisions, (int)settings.Precision);
+            (settings.NormalMap ? state.EnabledKeywords : state.DisabledKeywords).Add(NormalMapKeyword);
             switch (settings.BlendMode)
             {
                 case AnimBlendMode.AlphaBlend:
@@ -125,7 +132,8 @@ namespace GPUAnimBaker
                 DisplayMode = (AnimDisplayMode)Find(Display, enabledKeywords),
                 BlendMode = (AnimBlendMode)Find(Blend, enabledKeywords),
                 Precision = (Precision)Find(ShaderKeywords.AllPrecisions, enabledKeywords),
-                ChannelMask = Enum.IsDefined(typeof(ChannelMask), colorMask) ? (ChannelMask)colorMask : ChannelMask.RGBA
+                ChannelMask = Enum.IsDefined(typeof(ChannelMask), colorMask) ? (ChannelMask)colorMask : ChannelMask.RGBA,
+                NormalMap = enabledKeywords.Contains(NormalMapKeyword)
             };
             settings.RenderQueue = renderQueue >= 0 && renderQueue != DefaultQueue(settings.BlendMode) ? renderQueue : -1;
             return settings;

@@ -48,11 +48,20 @@ namespace GPUAnimBaker
         /// <summary>Per instance: (start time, time offset, speed, length) of the clip cross-faded from.</summary>
         public const string AnimTimeFrom = "_AnimTimeFrom";
 
-        /// <summary>Shaders that light with the baked normals: the map set's normal texture. A shader that declares it reads normals, so a bake for it stores them (<see cref="NormalsRule.Resolve"/>).</summary>
+        /// <summary>Lit shaders: the map set's normal texture (oct24, point-sampled at the positions' texel address). A shader that declares it reads normals, so a bake for it stores them (<see cref="NormalsRule.Resolve"/>).</summary>
         public const string AnimNormalMap = "_AnimNormalMap";
 
-        /// <summary>The properties only shaders that read baked normals have (the unlit ones lack them).</summary>
-        public static readonly string[] NormalsOnly = { AnimNormalMap };
+        /// <summary>Lit shaders: 1 when <see cref="AnimNormalMap"/> holds the bake's normals, 0 (flat normals) when the bake stored none.</summary>
+        public const string HasAnimNormals = "_HasAnimNormals";
+
+        /// <summary>Lit shaders: the tangent-space normal map (the artist's; its keyword is <see cref="MaterialSetup.NormalMapKeyword"/>).</summary>
+        public const string BumpMap = "_BumpMap";
+
+        /// <summary>Lit shaders: the normal map's strength.</summary>
+        public const string BumpScale = "_BumpScale";
+
+        /// <summary>The properties only the lit shaders have (the unlit ones lack them).</summary>
+        public static readonly string[] LitOnly = { AnimNormalMap, HasAnimNormals, BumpMap, BumpScale };
     }
 
     /// <summary>Shader keywords a bake decides (the inspector sets the others).</summary>

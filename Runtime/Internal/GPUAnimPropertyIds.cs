@@ -7,6 +7,9 @@ namespace GPUAnimBaker.Internal
     {
         public static readonly int AnimMap = Shader.PropertyToID(ShaderPropertyNames.AnimMap);
         public static readonly int AnimMapLow = Shader.PropertyToID(ShaderPropertyNames.AnimMapLow);
+        public static readonly int AnimNormalMap = Shader.PropertyToID(ShaderPropertyNames.AnimNormalMap);
+        public static readonly int HasAnimNormals = Shader.PropertyToID(ShaderPropertyNames.HasAnimNormals);
+        public static readonly int BumpMap = Shader.PropertyToID(ShaderPropertyNames.BumpMap);
         public static readonly int AnimMapTexelSize = Shader.PropertyToID(ShaderPropertyNames.AnimMap + "_TexelSize");
         public static readonly int SamplerParams = Shader.PropertyToID(ShaderPropertyNames.SamplerParams);
         public static readonly int SamplerScale = Shader.PropertyToID(ShaderPropertyNames.SamplerScale);
@@ -40,6 +43,7 @@ namespace GPUAnimBaker.Internal
                 block.SetVector(AnimMapTexelSize, new Vector4(1f / maps.Map.width, 1f / maps.Map.height, maps.Map.width, maps.Map.height));
             }
             if (maps.Low != null) block.SetTexture(AnimMapLow, maps.Low);
+            if (maps.Normals != null) block.SetTexture(AnimNormalMap, maps.Normals);
         }
 
         static Vector4 Vector(Float4 v) => new Vector4(v.X, v.Y, v.Z, v.W);

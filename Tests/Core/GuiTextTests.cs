@@ -105,7 +105,7 @@ namespace GPUAnimBaker.Tests
                 .Select(m => m.Groups[1].Success ? m.Groups[1].Value : m.Groups[2].Value).ToArray();
             Assert.Greater(keys.Length, 20);
             foreach (var key in keys) Assert.IsTrue(GuiText.Has(key), "the material panel shows '" + key + "', which GuiText lacks");
-            Assert.AreEqual(4, CheckOptions(text, new HashSet<string>()).Count);
+            Assert.AreEqual(5, CheckOptions(text, new HashSet<string>()).Count);
         }
 
         [Test]

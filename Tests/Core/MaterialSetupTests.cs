@@ -31,7 +31,9 @@ namespace GPUAnimBaker.Tests
             });
             Assert.AreEqual(new[] { "_PLAY_PINGPONG", "_DISPLAY_TRAIL_SKIP_DRIFT", "_BLEND_ADDITIVE", "_PRECISION_RGB24X2" },
                 state.EnabledKeywords.ToArray());
-            Assert.AreEqual(3 + 6 + 4 + 4 - 4, state.DisabledKeywords.Count);
+            // The groups' other keywords, and the optional normal-map keyword.
+            Assert.AreEqual(3 + 6 + 4 + 4 - 4 + 1, state.DisabledKeywords.Count);
+            CollectionAssert.Contains(state.DisabledKeywords, MaterialSetup.NormalMapKeyword);
             Assert.IsTrue(MaterialSetup.IsConsistent(state.EnabledKeywords));
         }
 

@@ -19,6 +19,7 @@ namespace UnityEditor
         public void RegisterPropertyChangeUndo(string label) { throw new NotImplementedException(); }
         public void TextureScaleOffsetProperty(MaterialProperty property) { throw new NotImplementedException(); }
         public Rect TexturePropertySingleLine(GUIContent label, MaterialProperty textureProp) { throw new NotImplementedException(); }
+        public Rect TexturePropertySingleLine(GUIContent label, MaterialProperty textureProp, MaterialProperty extraProperty1) { throw new NotImplementedException(); }
     }
 
     // Editor/Mono/MaterialProperty.cs
@@ -29,6 +30,7 @@ namespace UnityEditor
         public Vector4 vectorValue { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public Color colorValue { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
         public bool hasMixedValue { get { throw new NotImplementedException(); } }
+        public Texture textureValue { get { throw new NotImplementedException(); } set { throw new NotImplementedException(); } }
     }
 
     // Editor/Mono/Inspector/ShaderGUI.cs

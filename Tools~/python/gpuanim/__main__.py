@@ -13,7 +13,9 @@ Usage examples::
     gpuanim-check out/ --quiet             # one line per passing bundle
     gpuanim-check out/Fox/manifest.json    # the manifest works as well
     gpuanim-check out/Fox --json > r.json  # one JSON document instead
-    gpuanim-check out/ --report report/    # pictures and report/index.html
+    gpuanim-check out/ --report report/    # pictures and report/index.html (and, for a
+                                           # bundle with normals, lit.png: the model lit
+                                           # from its decoded normals)
     python -m gpuanim out/Fox              # without the installed script
 
 Exit status: 0 every bundle passes, 1 some bundle fails a check, 2 some input
@@ -39,7 +41,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--json", action="store_true",
                         help="print one JSON document instead of tables")
     parser.add_argument("--report", metavar="DIR",
-                        help="write pictures per bundle and DIR/index.html")
+                        help="write pictures per bundle (with lit.png, the model lit from its "
+                             "decoded normals, for bundles with normals) and DIR/index.html")
     parser.add_argument("-q", "--quiet", action="store_true",
                         help="one line for each passing bundle (tables for the others)")
     return parser

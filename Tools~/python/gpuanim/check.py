@@ -11,7 +11,8 @@ from .diagnose import Diagnosis, diagnose_clip
 from .findings import Finding
 from .manifest import Manifest, load_manifest
 from .maps import load_maps, load_normal_maps
-from .normalcheck import NormalReport, compare_normals, normal_causes
+from . import normals as oct24
+from .normalcheck import NormalReport, clip_normal_texels, compare_normals, normal_causes
 from .reference import load_reference_frames
 from .rules import ReferenceBounds, far_vertex_rules, manifest_rules, map_rules, reference_rules
 
@@ -85,9 +86,11 @@ class ClipReport:
 
 @dataclass
 class Preview:
-    """A few frames of one clip, decoded and reference, for the silhouettes.
+    """A few frames of one clip, decoded and reference, for the silhouettes (and, for a bundle
+    with a normal stream, the lit picture).
 
-    ``frames`` : (k,) int; ``decoded``, ``reference`` : (k, vertexCount, 3).
+    ``frames`` : (k,) int; ``decoded``, ``reference`` : (k, vertexCount, 3); ``normals`` :
+    (k, vertexCount, 3) the decoded unit normals of those frames, None without a normal stream.
     """
 
     clip: str
@@ -96,6 +99,7 @@ class Preview:
     reference: np.ndarray
     steps: np.ndarray  # (k,) largest error of each frame, in steps
     over: np.ndarray   # (k, vertexCount) bool: the vertex is over its bound
+    normals: Optional[np.ndarray] = None
 
 
 @dataclass
@@ -198,7 +202,7 @@ def check_bundle(path: Union[str, Path], chunk_vertex_frames: int = None) -> Bun
                                              chunk_vertex_frames)
             if not report.normals.passed:
                 report.normals.causes = normal_causes(manifest, texture, clip, normals)
-        previews.append(_preview(data, report))
+        previews.append(_preview(data, report, normal_maps[clip.map]))
         reports.append(report)
         del data, reference, normals  # before the next clip's reference is loaded
     findings += reference_rules(manifest, bounds) + far
@@ -278,12 +282,15 @@ def compare(data: ClipData, chunk_vertex_frames: int = None,
         worst_value=worst_value)
 
 
-def _preview(data: ClipData, report: ClipReport) -> Preview:
+def _preview(data: ClipData, report: ClipReport, normal_texture: np.ndarray = None) -> Preview:
     frames = report.frames
     chosen = set(np.linspace(0, frames - 1, min(frames, PREVIEW_FRAMES)).astype(int).tolist())
     chosen.add(int(np.argmax(report.frame_max_steps)))
     part = data.part(np.array(sorted(chosen)))
     over = np.any(part.error > part.bound + part.allowance, axis=2)
+    normals = None
+    if normal_texture is not None:
+        normals = oct24.decode(clip_normal_texels(data.manifest, normal_texture, data.clip, part.frames))
     return Preview(clip=report.name, frames=part.frames, decoded=part.decoded,
                    reference=part.reference, steps=report.frame_max_steps[part.frames],
-                   over=over)
+                   over=over, normals=normals)

@@ -185,3 +185,106 @@ def _splat(mask: np.ndarray, points: np.ndarray, radius: int = 0) -> None:
             p = base + (dx, dy)
             keep = (p[:, 0] >= 0) & (p[:, 0] < width) & (p[:, 1] >= 0) & (p[:, 1] < height)
             mask[p[keep, 1], p[keep, 0]] = True
+
+
+def shade_mesh(size: Tuple[int, int], points: np.ndarray, depth: np.ndarray, normals: np.ndarray,
+               faces, light: np.ndarray, albedo=(0.85, 0.8, 0.72), ambient: float = 0.22,
+               background=BACKGROUND) -> Tuple[np.ndarray, np.ndarray]:
+    """A mesh drawn with Lambert shading: each pixel's normal blended from its triangle's corner
+    normals (barycentric weights, renormalized), nearest triangle in front (a depth buffer).
+
+    Parameters
+    ----------
+    size : (width, height)
+    points : (n, 2) float
+        Pixel positions of the vertices.
+    depth : (n,) float
+        Their distance along the view; smaller is nearer.
+    normals : (n, 3) float
+        Unit normals, in the space of ``light``.
+    faces : (m, 3) int, or None
+        Triangles; None (or empty) splats the vertices, each with its own normal.
+    light : (3,) float
+        Unit direction towards the light.
+
+    Returns
+    -------
+    rgb : (height, width, 3) uint8
+        ``albedo x (ambient + (1 - ambient) x max(0, N.L))`` where the mesh is, ``background``
+        elsewhere.
+    mask : (height, width) bool
+        Where the mesh is.
+    """
+    width, height = size
+    z = np.full((height, width), np.inf)
+    n = np.zeros((height, width, 3))
+    points, depth, normals = (np.asarray(a, np.float64) for a in (points, depth, normals))
+    finite = np.all(np.isfinite(points), axis=1) & np.isfinite(depth) & np.all(np.isfinite(normals), axis=1)
+    if faces is None or len(faces) == 0:
+        _splat_depth(z, n, points[finite], depth[finite], normals[finite])
+    else:
+        faces = np.asarray(faces)[np.all(finite[np.asarray(faces)], axis=1)]
+        corners = points[faces]
+        edge = np.max(np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2), axis=1)
+        small, large = faces[edge <= SMALL_TRIANGLE], faces[edge > SMALL_TRIANGLE]
+        if len(small):
+            # Corners, edge midpoints and centre of each small triangle, each with its blend.
+            weights = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [.5, .5, 0], [0, .5, .5], [.5, 0, .5],
+                                [1 / 3, 1 / 3, 1 / 3]])
+            blend = lambda values: np.einsum("kc,mc...->mk...", weights, values[small]).reshape(  # noqa: E731
+                (-1,) + values.shape[1:])
+            _splat_depth(z, n, blend(points), blend(depth), blend(normals))
+        if len(large) > MAX_LARGE_TRIANGLES:
+            large = large[np.linspace(0, len(large) - 1, MAX_LARGE_TRIANGLES).astype(int)]
+        for face in large:
+            _raster_triangle(z, n, points[face], depth[face], normals[face])
+    mask = np.isfinite(z)
+    length = np.linalg.norm(n, axis=-1, keepdims=True)
+    unit = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+    lambert = np.maximum(unit @ np.asarray(light, np.float64), 0.0)
+    shade = np.asarray(albedo)[None, None, :] * (ambient + (1.0 - ambient) * lambert)[..., None] * 255.0
+    rgb = np.where(mask[..., None], shade, np.asarray(background, np.float64))
+    return np.clip(np.round(rgb), 0, 255).astype(np.uint8), mask
+
+
+def _splat_depth(z: np.ndarray, n: np.ndarray, points: np.ndarray, depth: np.ndarray,
+                 normals: np.ndarray) -> None:
+    """Writes points (their pixels) where they are nearer than what is there."""
+    height, width = z.shape
+    p = np.round(points).astype(int)
+    keep = (p[:, 0] >= 0) & (p[:, 0] < width) & (p[:, 1] >= 0) & (p[:, 1] < height)
+    p, depth, normals = p[keep], depth[keep], normals[keep]
+    order = np.argsort(-depth, kind="stable")  # far first: the nearest write of a pixel is last
+    y, x = p[order, 1], p[order, 0]
+    nearer = depth[order] < z[y, x]
+    y, x, order = y[nearer], x[nearer], order[nearer]
+    z[y, x] = depth[order]
+    n[y, x] = normals[order]
+
+
+def _raster_triangle(z: np.ndarray, n: np.ndarray, corners: np.ndarray, depth: np.ndarray,
+                     normals: np.ndarray) -> None:
+    """One triangle into the depth buffer: pixel centres inside it, weights by barycentrics."""
+    height, width = z.shape
+    (x0, y0), (x1, y1), (x2, y2) = corners
+    area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    if area == 0:
+        return
+    left, right = max(int(np.floor(corners[:, 0].min())), 0), min(int(np.ceil(corners[:, 0].max())), width - 1)
+    top, bottom = max(int(np.floor(corners[:, 1].min())), 0), min(int(np.ceil(corners[:, 1].max())), height - 1)
+    if left > right or top > bottom:
+        return
+    ys, xs = np.mgrid[top:bottom + 1, left:right + 1]
+    px, py = xs + 0.5, ys + 0.5
+    w1 = ((px - x0) * (y2 - y0) - (x2 - x0) * (py - y0)) / area
+    w2 = ((x1 - x0) * (py - y0) - (px - x0) * (y1 - y0)) / area
+    w0 = 1.0 - w1 - w2
+    inside = (w0 >= 0) & (w1 >= 0) & (w2 >= 0)
+    if not inside.any():
+        return
+    w = np.stack([w0[inside], w1[inside], w2[inside]], axis=1)
+    d = w @ depth
+    y, x = ys[inside], xs[inside]
+    nearer = d < z[y, x]
+    z[y[nearer], x[nearer]] = d[nearer]
+    n[y[nearer], x[nearer]] = w[nearer] @ normals

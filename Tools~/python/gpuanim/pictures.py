@@ -5,7 +5,10 @@
 - ``heatmap_<map>.png``: the largest error of each texel's vertex, laid over
   the map, clip rows marked;
 - ``silhouettes.png``: decoded against reference silhouettes for a few frames
-  of each clip (the failing clips first).
+  of each clip (the failing clips first);
+- ``lit.png``, for a bundle with a normal stream: the decoded model at the same
+  frames, Lambert-lit from its decoded normals (`lit_sheet`); a bundle without
+  normals has none, and the report page says so.
 """
 
 from dataclasses import dataclass
@@ -27,6 +30,10 @@ CELL = 200                    # silhouette cell side, pixels
 MAX_ARROWS = 600              # error lines a silhouette cell draws at most
 SHEET_CLIPS = 4               # clips on the contact sheet, failing (worst) first
 REFERENCE_ONLY, DECODED_ONLY, BOTH = (70, 140, 255), (255, 90, 50), (120, 120, 120)
+LIT_PICTURE = "lit.png"       # the lit picture's file, for bundles with normals
+# The lit picture's light, in the view's frame (across, up, towards the viewer): from the upper
+# left, in front.
+LIT_LIGHT = (-0.45, 0.6, 0.66)
 ERROR_LINE = (170, 20, 20)
 
 
@@ -44,7 +51,13 @@ def write_pictures(report: BundleReport, folder: Path) -> List[Path]:
         written.append(path)
     path = folder / "silhouettes.png"
     _save(contact_sheet(report), path)
-    return written + [path]
+    written.append(path)
+    if report.manifest.normals is not None and report.previews and \
+            all(p.normals is not None for p in report.previews):
+        path = folder / LIT_PICTURE
+        _save(lit_sheet(report), path)
+        written.append(path)
+    return written
 
 
 def _save(image: Image.Image, path: Path) -> None:
@@ -203,6 +216,60 @@ def contact_sheet(report: BundleReport) -> Image.Image:
                                      "steps", 12,
                    d.FAIL_COLOUR if preview.steps[c] > 0.5 else d.INK)
     return image
+
+
+def lit_sheet(report: BundleReport) -> Image.Image:
+    """The decoded model, Lambert-lit from its decoded normals, a row per clip (the failing ones
+    first, as the silhouettes), a cell per preview frame; each cell names the clip's largest
+    normal angle. Needs a bundle with a normal stream (its previews carry the normals)."""
+    order = sorted(range(len(report.clips)), key=lambda i: (report.clips[i].passed and report.clips[i].normals_passed,
+                                                            -report.clips[i].max_steps))
+    rows = order[:SHEET_CLIPS]
+    columns = max(len(report.previews[i].frames) for i in rows)
+    width = max(columns * (CELL + 8) + 8, MIN_WIDTH)
+    image = Image.new("RGB", (width, len(rows) * (CELL + 26) + 44), d.BACKGROUND)
+    draw = ImageDraw.Draw(image)
+    m = report.manifest
+    d.text(draw, (10, 14), f"{m.name}: decoded positions lit from the decoded {m.normals} normals (Lambert, "
+                           "light from the upper left front)", 13)
+    project, depth, to_view = _view(report)
+    light = np.asarray(LIT_LIGHT) / np.linalg.norm(LIT_LIGHT)
+    faces = _faces(report)
+    for r, index in enumerate(rows):
+        preview, clip = report.previews[index], report.clips[index]
+        for c, frame in enumerate(preview.frames):
+            x, y = 8 + c * (CELL + 8), 44 + r * (CELL + 26)
+            positions = preview.decoded[c]
+            pixels, _ = d.shade_mesh((CELL, CELL), project(positions), depth(positions),
+                                     to_view(preview.normals[c]), faces, light, background=(235, 235, 235))
+            image.paste(Image.fromarray(pixels, "RGB"), (x, y + 18))
+            normals = clip.normals
+            angle = float(normals.frame_max_angle[frame]) if normals is not None else float("nan")
+            failing = normals is not None and angle > normals.limit
+            d.text(draw, (x, y + 2), f"{preview.clip[:16]} f{frame}: normals {angle:.3g}°", 12,
+                   d.FAIL_COLOUR if failing else d.INK)
+    return image
+
+
+def _view(report: BundleReport):
+    """The silhouettes' side view (`_projection`), with each position's depth (nearer smaller)
+    and the map from model directions to the view's (across, up, towards the viewer)."""
+    project = _projection(report)
+    low, high = np.array(report.manifest.bounds_min), np.array(report.manifest.bounds_max)
+    size = high - low
+    up = 1 if size[1] > size.min() or np.all(size == size[0]) else 2
+    across = max((a for a in range(3) if a != up), key=lambda a: size[a])
+    # A right-handed view frame: towards the viewer is across x up, in the model's axes.
+    axes = np.eye(3)
+    facing = np.cross(axes[across], axes[up])
+
+    def depth(p: np.ndarray) -> np.ndarray:
+        return -(np.asarray(p, np.float64) @ facing)
+
+    def to_view(n: np.ndarray) -> np.ndarray:
+        n = np.asarray(n, np.float64)
+        return np.stack([n[:, across], n[:, up], n @ facing], axis=1)
+    return project, depth, to_view
 
 
 def _silhouettes(reference: np.ndarray, decoded: np.ndarray, faces,

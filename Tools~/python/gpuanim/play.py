@@ -6,6 +6,14 @@ copy) goes in with its UV3 = (vertex id, copy index), and the clip-space positio
 out. Object-to-world and view-projection are identity unless given, so that position is the
 decoded object-space position.
 
+The lit shaders (``lighting="lit"``: GPUAnimBaker/Lit, GPUAnimBaker/URP/Lit) also read the
+bundle's normal texture (``_AnimNormalMap``, point-sampled; ``_HasAnimNormals``), and their
+vertex stage's ``normalWS`` output comes back as `PlayResult.normals`: with the identity object
+matrix, the decoded object-space normal (``gpuanim-play --normals-out``). `Player.render` draws a
+pass's vertex and fragment stages into a float32 image under known lights (`Lights`), with each
+pixel's triangle and barycentric weights from a second draw of the same clip-space positions, so
+that a numpy lighting model can be evaluated on exactly the pixels the GPU lit.
+
 What the pass includes from Unity comes from a library target (`gpuanim.unitylib`): the
 compiler's (the stand-ins by default), or ``library=`` (``urp-10.10.1/gles3``,
 ``urp-10.10.1/vulkan``, ``builtin-2019.4.1/glcore``, ...: Unity's real libraries). Unity's
@@ -26,8 +34,9 @@ from typing import Dict, Optional, Sequence
 import numpy as np
 
 from .manifest import load_manifest
-from .maps import load_maps
-from .shaders import PIPELINES, Compiler, ShaderError, UnknownName, find_package, parse_shader
+from .maps import load_maps, load_normal_maps
+from .shaders import (DEFAULT_PASSES, LIGHTINGS, PIPELINES, Compiler, ShaderError, UnknownName, find_package,
+                      parse_shader)
 from .unitylib import INSTANCING_KEYWORD, TARGETS, LibraryError, library_root, library_target
 
 PLAY_KEYWORDS = {"loop": "_PLAY_LOOP", "once": "_PLAY_ONCE", "pingpong": "_PLAY_PINGPONG"}
@@ -84,12 +93,52 @@ class Instance:
 @dataclass
 class PlayResult:
     """positions : (times, instances, copies, vertices, 3) float32; alpha : (times, instances, copies, vertices);
-    outputs : every other vertex output by its name in the HLSL (``positionCSNoJitter``, ...), each
+    outputs : every other vertex output by its name in the HLSL (``positionCSNoJitter``, ``normalWS``, ...), each
     (times, instances, copies, vertices, components)."""
 
     positions: np.ndarray
     alpha: np.ndarray
     outputs: Dict[str, np.ndarray] = None
+
+    @property
+    def normals(self) -> Optional[np.ndarray]:
+        """(times, instances, copies, vertices, 3): the lit passes' animated normal as the vertex
+        stage outputs it (``normalWS``, Unity's object-to-world normal transform of the decoded
+        object-space normal, normalized), so the object-space normal itself with the default
+        identity object-to-world; (0, 0, 0) for a bundle without normals. None for a pass that
+        outputs no normal (the unlit shaders, depth and shadow passes)."""
+        return None if self.outputs is None else self.outputs.get("normalWS")
+
+
+@dataclass
+class Lights:
+    """What a lit forward pass is lit by in `Player.render`: one directional light (``direction``
+    towards the light, world space; ``colour`` linear RGB) as the Built-in RP's _WorldSpaceLightPos0
+    and _LightColor0 and URP's _MainLightPosition and _MainLightColor (unity_LightData.z 1: not
+    culled), and the ambient probe's seven L0-L2 coefficients in Unity's packing (unity_SHAr,
+    unity_SHAg, unity_SHAb, unity_SHBr, unity_SHBg, unity_SHBb, unity_SHC; all zero: no
+    ambient). No other light, shadow or fog keyword is on."""
+
+    direction: Sequence[float] = (0.0, 0.0, 1.0)
+    colour: Sequence[float] = (1.0, 1.0, 1.0)
+    sh: Optional[Sequence[Sequence[float]]] = None
+
+
+@dataclass
+class Rendering:
+    """An image `Player.render` drew, rows bottom first (GL's order), float32.
+
+    color : (height, width, 4): the fragment stage's SV_Target (the background cleared to 0);
+    triangle : (height, width) int: the index in ``faces`` of the triangle a pixel shows, -1 for none;
+    barycentric : (height, width, 3): the pixel's weights of that triangle's three corners, as the
+        rasterizer interpolates the pass's varyings (so a numpy model can interpolate its own
+        per-vertex values the same way);
+    clip : (vertices, 4): the vertex stage's clip-space positions the triangles were drawn from."""
+
+    color: np.ndarray
+    triangle: np.ndarray
+    barycentric: np.ndarray
+    clip: np.ndarray
 
 
 _CONTEXT = None
@@ -177,9 +226,88 @@ def _gl_matrix(matrix) -> tuple:
     return tuple(float(v) for v in np.asarray(matrix, np.float64).reshape(4, 4).flatten())
 
 
-class Player:
-    """Plays one clip of a bundle through a shader pass's vertex stage.
+def pass_keywords(shader_pass, chosen: Sequence[str]) -> list:
+    """The keywords of a variant as Unity compiles it: of each keyword group of the pass, the option
+    in ``chosen``, or else the group's first (the one Unity takes when none is set: ``_BLEND_OPAQUE``,
+    the Built-in ForwardBase's ``DIRECTIONAL``, no fog; a ``shader_feature`` of one keyword, such as
+    ``_NORMALMAP``, is off, as Unity reads it as ``_ KEYWORD``); then the chosen keywords no group
+    declares."""
+    chosen = [k for k in chosen if k]
+    picked = []
+    for group in shader_pass.groups:
+        single_feature = group.pragma.startswith("shader_feature") and len(group.options) == 1
+        option = next((k for k in chosen if k in group.options), "" if single_feature else group.options[0])
+        if option and option not in picked:
+            picked.append(option)
+    return picked + [k for k in chosen if k not in picked]
 
+
+# A vertex output of SPIRV-Cross's GLSL, and a fragment input.
+_OUT = re.compile(r"^out (float|vec2|vec3|vec4) (\w+);$", re.M)
+_IN = re.compile(r"^(?:(flat|noperspective) )?in (float|vec2|vec3|vec4) (\w+);$", re.M)
+
+
+def link_fragment(vertex: str, fragment: str) -> str:
+    """The fragment GLSL renamed to link with the vertex GLSL (both SPIRV-Cross's, GLSL 3.30, which
+    links varyings by name): each input ``<param>_<field>`` takes the name of the output
+    ``_entryPointOutput_<field>`` of the same struct field, and SPIRV-Cross's numbered names
+    (``_123``: uniform instances, temporaries) get an ``f`` so that they cannot clash with the
+    vertex stage's."""
+    outputs = {name[len("_entryPointOutput"):]: name for _, name in _OUT.findall(vertex)
+               if name.startswith("_entryPointOutput_")}
+    fragment = re.sub(r"\b_(\d+)\b", r"_f\1", fragment)
+    for _, _, name in _IN.findall(fragment):
+        field = max((f for f in outputs if name.endswith(f)), key=len, default=None)
+        if field is None:
+            raise ShaderError("the fragment stage reads %s, which the vertex stage does not write" % name)
+        fragment = re.sub(r"\b%s\b" % re.escape(name), outputs[field], fragment)
+    return fragment
+
+
+_ID_VERTEX = """#version 330
+in vec4 clip;
+in vec3 corner;
+in float triangle;
+out vec3 weights;
+flat out float index;
+void main() { gl_Position = clip; weights = corner; index = triangle; }
+"""
+_ID_FRAGMENT = """#version 330
+in vec3 weights;
+flat in float index;
+out vec4 colour;
+void main() { colour = vec4(weights, index + 1.0); }
+"""
+
+
+class _Linked:
+    """One linked GL program of a pass and its uniforms: by member name, and members of struct
+    arrays (Unity's instancing buffers) by member and index."""
+
+    def __init__(self, program):
+        import moderngl
+        self.program = program
+        self.uniforms: Dict[str, list] = {}
+        self.instanced: Dict[str, Dict[int, object]] = {}
+        self.samplers = []
+        for name in program:
+            member = program[name]
+            if not isinstance(member, moderngl.Uniform):
+                continue
+            m = _ARRAY_MEMBER.search(name)
+            if m:
+                self.instanced.setdefault(m.group(3), {})[int(m.group(2))] = member
+            else:
+                self.uniforms.setdefault(name.split(".")[-1].split("[")[0], []).append(member)
+
+
+class Player:
+    """Plays one clip of a bundle through a shader pass's vertex stage (`run`), or draws it through
+    the pass's vertex and fragment stages (`render`).
+
+    ``lighting``: the unlit shaders (default) or the lit ones (`gpuanim.shaders.LIGHTINGS`), whose
+    vertex stage also decodes the baked normals (the bundle's normal stream, `PlayResult.normals`).
+    ``pass_name``: the pass (default: the shader's forward pass, `gpuanim.shaders.DEFAULT_PASSES`).
     ``library``: the library target the pass is compiled against (None: the compiler's, the
     stand-ins unless it was made with another). ``half_fetch``: maps (``_AnimMap``,
     ``_AnimMapLow``) whose fetches are rounded to half precision, as a mobile GPU samples a
@@ -188,12 +316,15 @@ class Player:
     def __init__(self, bundle: Path, clip: str, pipeline: str = "builtin", mode: str = "loop",
                  display: str = "normal", pass_name: Optional[str] = None, hardware_blend: bool = True,
                  instancing: bool = False, compiler: Optional[Compiler] = None, library=None,
-                 half_fetch: Sequence[str] = ()):
+                 half_fetch: Sequence[str] = (), lighting: str = "unlit"):
+        if lighting not in LIGHTINGS:
+            raise UnknownName("no lighting %r (lightings: %s)" % (lighting, ", ".join(LIGHTINGS)))
         self.manifest = load_manifest(Path(bundle))
         self.clip = next((c for c in self.manifest.clips if c.name == clip), None)
         if self.clip is None:
             raise UnknownClip("%s has no clip %r (clips: %s)" % (bundle, clip, ", ".join(c.name for c in self.manifest.clips)))
         self.maps = load_maps(self.manifest)[self.clip.map]
+        self.normal_map = load_normal_maps(self.manifest)[self.clip.map]
         self.compiler = compiler or Compiler()
         try:
             self.library = self.compiler.target if library is None else library_target(library)
@@ -202,60 +333,59 @@ class Player:
         if not self.library.serves(pipeline):
             raise ShaderError("the %s library cannot compile the %s shader; pick a %s target"
                               % (self.library, pipeline, pipeline))
-        shader = parse_shader(self.compiler.package.shader_file(pipeline))
-        self.shader_pass = shader.pass_named(pass_name or "Unlit")
+        self.pipeline, self.lighting = pipeline, lighting
+        shader = parse_shader(self.compiler.package.shader_file(pipeline, lighting))
+        self.shader_pass = shader.pass_named(pass_name or DEFAULT_PASSES[(pipeline, lighting)])
         keywords = [PLAY_KEYWORDS[mode], DISPLAY_KEYWORDS[display], PRECISION_KEYWORDS[self.manifest.precision]]
         if instancing:
             keywords.append(INSTANCING_KEYWORD)
         if self.shader_pass.name == "ShadowCaster" and pipeline == "builtin":
             keywords.append("SHADOWS_DEPTH")
-        self.keywords = keywords
-        spirv = self.compiler.spirv(self.shader_pass, "vert", keywords, self.library)
+        self.keywords = pass_keywords(self.shader_pass, keywords)
+        spirv = self.compiler.spirv(self.shader_pass, "vert", self.keywords, self.library)
         self.glsl = self.compiler.glsl(spirv, "330", "vert")
         if half_fetch:
             self.glsl = round_fetches_to_half(self.glsl, half_fetch)
         self.instancing = instancing
         self.hardware_blend = hardware_blend
         self.capacity = 1
+        self._raster = None
         self._build(self.glsl)
+
+    @property
+    def has_normals(self) -> bool:
+        """The bundle stores normals (a normal stream): the lit passes' _HasAnimNormals is 1."""
+        return self.normal_map is not None
 
     def _build(self, glsl: str):
         ctx = context()
-        import moderngl
         # Every vertex output is captured, gl_Position first: (GLSL name, HLSL name, components).
         self.outputs = [("gl_Position", "positionCS", 4)]
         for line in glsl.splitlines():
             words = line.rstrip(";").split()
             if len(words) == 3 and words[0] == "out" and words[1] in _COMPONENTS:
                 self.outputs.append((words[2], words[2].replace("_entryPointOutput_", ""), _COMPONENTS[words[1]]))
-        self.program = ctx.program(vertex_shader=glsl, varyings=[name for name, _, _ in self.outputs])
-        # Loose uniforms sit in structs with unstable names (_147._Time): index them by member;
-        # members of struct arrays (Unity's instancing buffers) by member and index.
-        self.uniforms: Dict[str, list] = {}
-        self.instanced: Dict[str, Dict[int, object]] = {}
-        for name in self.program:
-            member = self.program[name]
-            if not isinstance(member, moderngl.Uniform):
-                continue
-            m = _ARRAY_MEMBER.search(name)
-            if m:
-                self.instanced.setdefault(m.group(3), {})[int(m.group(2))] = member
-            else:
-                self.uniforms.setdefault(name.split(".")[-1].split("[")[0], []).append(member)
+        self._feedback = _Linked(ctx.program(vertex_shader=glsl, varyings=[name for name, _, _ in self.outputs]))
+        self._raster = None
+        self._use(self._feedback)
         counts = [len(v) for v in self.instanced.values()]
         counts += [u.array_length for name in ("_AnimClip", "_AnimTime") for u in self.uniforms.get(name, [])]
         self.capacity = max(counts + [1]) if self.instancing else 1
-        self._bind_maps(ctx)
+        self._textures = self._make_textures(ctx)
+        self._bind_maps(self._feedback)
         self.fbo = ctx.simple_framebuffer((1, 1))
 
-    def _bind_maps(self, ctx):
-        """Binds the maps to every sampler that reads them (``_AnimMap``; or SPIRV-Cross's combined
-        ``SPIRV_Cross_Combined<texture><sampler>`` for a Texture2D read through a SamplerState):
-        the map's own filter as the baker sets it (bilinear for one-row frames of 8-bit maps),
-        point sampling through a sampler whose name says point."""
-        import moderngl
+    def _use(self, linked: "_Linked"):
+        """Makes ``linked`` the program that `set` and `set_per_instance` write to."""
+        self._active = linked
+        self.program, self.uniforms, self.instanced = linked.program, linked.uniforms, linked.instanced
+        self.samplers = linked.samplers
+
+    def _make_textures(self, ctx) -> dict:
+        """The maps as GL textures by shader name: the position map(s), the normal map (a 1 x 1
+        black texel for a bundle without one, as the shaders' default), and the lit passes'
+        _MainTex (white) and _BumpMap (a flat normal), each 1 x 1."""
         m = self.manifest
-        filter_linear = self.clip.rows_per_frame == 1 and m.precision in ("rgb24", "rgb24-axis")
         textures = {}
         for name, texels in zip(("_AnimMap", "_AnimMapLow"), self.maps):
             height, width = texels.shape[:2]
@@ -265,23 +395,43 @@ class Player:
                 texture = ctx.texture((width, height), 3, np.ascontiguousarray(texels[..., :3], np.uint8).tobytes(),
                                       alignment=1)
             textures[name] = texture
-        self.textures, self.samplers = list(textures.values()), []
+        if self.normal_map is not None:
+            height, width = self.normal_map.shape[:2]
+            textures["_AnimNormalMap"] = ctx.texture((width, height), 3, np.ascontiguousarray(self.normal_map, np.uint8)
+                                                     .tobytes(), alignment=1)
+        else:
+            textures["_AnimNormalMap"] = ctx.texture((1, 1), 3, bytes(3), alignment=1)
+        textures["_MainTex"] = ctx.texture((1, 1), 4, bytes([255, 255, 255, 255]))
+        textures["_BumpMap"] = ctx.texture((1, 1), 4, bytes([128, 128, 255, 255]))
+        return textures
+
+    def _bind_maps(self, linked: "_Linked"):
+        """Binds the textures to every sampler of a program that reads them (``_AnimMap``; or
+        SPIRV-Cross's combined ``SPIRV_Cross_Combined<texture><sampler>`` for a Texture2D read
+        through a SamplerState): the position map with its own filter as the baker sets it
+        (bilinear for one-row frames of 8-bit maps), point sampling through a sampler whose name
+        says point; the normal map always point-sampled (packed oct24 codes do not interpolate)."""
+        import moderngl
+        m = self.manifest
+        filter_linear = self.clip.rows_per_frame == 1 and m.precision in ("rgb24", "rgb24-axis")
+        names = ("_AnimNormalMap", "_AnimMapLow", "_AnimMap", "_MainTex", "_BumpMap")
         unit = 0
-        for name in self.program:
-            member = self.program[name]
-            if not isinstance(member, moderngl.Uniform) or not name.startswith(("_AnimMap", "SPIRV_Cross_Combined")):
+        for name in linked.program:
+            member = linked.program[name]
+            if not isinstance(member, moderngl.Uniform) or not name.startswith(names + ("SPIRV_Cross_Combined",)):
                 continue
             combined = name[len("SPIRV_Cross_Combined"):] if name.startswith("SPIRV_Cross_Combined") else name
-            texture_name = next((t for t in ("_AnimMapLow", "_AnimMap") if combined.startswith(t)), None)
+            texture_name = next((t for t in names if combined.startswith(t)), None)
             if texture_name is None:
                 continue
             sampler_name = combined[len(texture_name):]
-            linear = filter_linear and "point" not in sampler_name.lower()
-            sampler = ctx.sampler(texture=textures[texture_name], repeat_x=False, repeat_y=False,
-                                  filter=(moderngl.LINEAR, moderngl.LINEAR) if linear else (moderngl.NEAREST, moderngl.NEAREST))
+            linear = texture_name in ("_MainTex", "_BumpMap") or (
+                texture_name in ("_AnimMap", "_AnimMapLow") and filter_linear and "point" not in sampler_name.lower())
+            sampler = context().sampler(texture=self._textures[texture_name], repeat_x=False, repeat_y=False,
+                                        filter=(moderngl.LINEAR, moderngl.LINEAR) if linear else (moderngl.NEAREST, moderngl.NEAREST))
             sampler.use(unit)
             member.value = unit
-            self.samplers.append((unit, sampler))
+            linked.samplers.append((unit, sampler))
             unit += 1
 
     def clip_vector(self, name: Optional[str]):
@@ -322,23 +472,12 @@ class Player:
                 member.value = values[0]
         return bool(members)
 
-    def run(self, times: Sequence[float], afterimage: Afterimage = Afterimage(),
-            instances: Sequence[Instance] = (Instance(),), view_projection=None,
-            previous_times: Optional[Sequence[float]] = None) -> PlayResult:
-        """Positions and alpha of every vertex and copy, at each time (seconds, `_GPUAnimTime`).
-
-        positions are clip.xyz / clip.w; with the default identity view-projection (and
-        object-to-world), the object-space positions. ``view_projection`` (4x4 rows) is set as
-        Unity's unity_MatrixVP (and glstate_matrix_projection, with unity_MatrixV identity), and
-        as URP's non-jittered and previous view-projection (_NonJitteredViewProjMatrix,
-        _PrevViewProjMatrix). ``previous_times``: `_GPUAnimTimePrevious` at each time, the
-        clock's value the frame before (default: the same time, no motion)."""
-        ctx = context()
-        m, clip = self.manifest, self.clip
+    def _set_draw(self, afterimage: Afterimage, instances: Sequence[Instance], view_projection):
+        """Sets everything but the clock in the active program: matrices, maps, material and
+        per-instance properties."""
+        m = self.manifest
         if len(instances) != 1 and not self.instancing:
             raise ValueError("several instances need instancing=True")
-        if len(instances) > self.capacity and self.instancing:
-            self._build(_resize_instancing_arrays(self.glsl, len(instances)))
         identity = np.eye(4)
         vp = identity if view_projection is None else np.asarray(view_projection, np.float64)
         self.set("unity_MatrixVP", _gl_matrix(vp))
@@ -357,6 +496,7 @@ class Player:
         self.set("_SamplerParams", (offset[0], offset[1], offset[2], w))
         self.set("_SamplerScale", (scale[0], scale[1], scale[2], 0.0))
         self.set("_HardwareBlend", 1.0 if self.hardware_blend else 0.0)
+        self.set("_HasAnimNormals", 1.0 if self.has_normals else 0.0)
         self.set("_CopyCount", float(afterimage.copies))
         self.set("_FadeStep", float(afterimage.fade_step))
         self.set("_AnimStep", float(afterimage.anim_step))
@@ -385,6 +525,31 @@ class Player:
         self.set("unity_MatrixPreviousM", _gl_matrix(matrices[0]))
         self.set_per_instance("unity_PrevObjectToWorldArray", [_gl_matrix(x) for x in matrices])
 
+    def _set_clock(self, t: float, previous: float):
+        self.set("_Time", (t / 20.0, t, 2.0 * t, 3.0 * t))
+        self.set("_GPUAnimTime", t)
+        self.set("_GPUAnimTimePrevious", previous)
+
+    def run(self, times: Sequence[float], afterimage: Afterimage = Afterimage(),
+            instances: Sequence[Instance] = (Instance(),), view_projection=None,
+            previous_times: Optional[Sequence[float]] = None) -> PlayResult:
+        """Positions and alpha of every vertex and copy, at each time (seconds, `_GPUAnimTime`),
+        and every other vertex output (`PlayResult.outputs`; the lit passes' normals,
+        `PlayResult.normals`).
+
+        positions are clip.xyz / clip.w; with the default identity view-projection (and
+        object-to-world), the object-space positions. ``view_projection`` (4x4 rows) is set as
+        Unity's unity_MatrixVP (and glstate_matrix_projection, with unity_MatrixV identity), and
+        as URP's non-jittered and previous view-projection (_NonJitteredViewProjMatrix,
+        _PrevViewProjMatrix). ``previous_times``: `_GPUAnimTimePrevious` at each time, the
+        clock's value the frame before (default: the same time, no motion)."""
+        ctx = context()
+        m = self.manifest
+        if len(instances) > self.capacity and self.instancing:
+            self._build(_resize_instancing_arrays(self.glsl, len(instances)))
+        self._use(self._feedback)
+        self._set_draw(afterimage, instances, view_projection)
+
         vertex_count = m.vertex_count
         copies = afterimage.copies
         ids = np.tile(np.arange(vertex_count, dtype=np.float32), copies)
@@ -405,9 +570,7 @@ class Player:
         for unit, sampler in self.samplers:
             sampler.use(unit)
         for i, t in enumerate(times):
-            self.set("_Time", (t / 20.0, t, 2.0 * t, 3.0 * t))
-            self.set("_GPUAnimTime", t)
-            self.set("_GPUAnimTimePrevious", t if previous_times is None else float(previous_times[i]))
+            self._set_clock(t, t if previous_times is None else float(previous_times[i]))
             vao.transform(out, mode=moderngl.POINTS, vertices=len(uv3), instances=len(instances))
             error = ctx.error
             if error != "GL_NO_ERROR":
@@ -423,7 +586,122 @@ class Player:
         clip_space = captured.pop("positionCS")
         positions = clip_space[..., :3] / clip_space[..., 3:4]
         alpha = captured.pop("alpha")[..., 0] if "alpha" in captured else np.ones(shape, np.float32)
+        captured["clip"] = clip_space
         return PlayResult(positions, alpha, captured)
+
+    def _raster_program(self) -> "_Linked":
+        """The pass's vertex and fragment stages linked into one program (compiled on first use)."""
+        if self._raster is None:
+            if "frag" not in self.shader_pass.entry:
+                raise ShaderError("%s has no fragment stage" % self.shader_pass.name)
+            spirv = self.compiler.spirv(self.shader_pass, "frag", self.keywords, self.library)
+            fragment = link_fragment(self.glsl, self.compiler.glsl(spirv, "330", "frag"))
+            self.fragment_glsl = fragment
+            self._raster = _Linked(context().program(vertex_shader=self.glsl, fragment_shader=fragment))
+            self._bind_maps(self._raster)
+        return self._raster
+
+    def render(self, time: float, faces: np.ndarray, size=(160, 160), view_projection=None,
+               lights: Lights = Lights(), albedo: Sequence[float] = (1.0, 1.0, 1.0, 1.0),
+               camera: Sequence[float] = (0.0, 0.0, 0.0), uv: Optional[np.ndarray] = None,
+               instance: Instance = Instance()) -> Rendering:
+        """Draws the mesh (``faces``: (triangles, 3) vertex indices) at one clock time through the
+        pass's vertex and fragment stages into a float32 image, with depth test (less) and no
+        culling or blending, lit by ``lights``; the material's _Color is ``albedo`` and its
+        _MainTex white (``uv``, (vertices, 2), the mesh's first UV set: zeros by default).
+
+        A second draw of the same clip-space positions (the vertex stage's, captured by `run`)
+        writes each pixel's triangle and barycentric weights (`Rendering`): coverage and
+        interpolation are the rasterizer's own, so a numpy model can light the same pixels from
+        its own per-vertex normals. ``view_projection`` as in `run` (default identity: the
+        object's x and y in -1 .. 1 fill the image)."""
+        import moderngl
+        ctx = context()
+        m = self.manifest
+        faces = np.ascontiguousarray(faces, np.int32).reshape(-1, 3)
+        if faces.size and (faces.min() < 0 or faces.max() >= m.vertex_count):
+            raise ValueError("faces index vertices outside 0 .. %d" % (m.vertex_count - 1))
+        clip = self.run([time], instances=[instance], view_projection=view_projection).outputs["clip"][0, 0, 0]
+        linked = self._raster_program()
+        self._use(linked)
+        self._set_draw(Afterimage(), [instance], view_projection)
+        self._set_clock(time, time)
+        width, height = size
+        direction = np.asarray(lights.direction, np.float64)
+        direction = tuple(direction / np.linalg.norm(direction))
+        colour = tuple(float(c) for c in lights.colour)
+        self.set("_WorldSpaceLightPos0", direction + (0.0,))
+        self.set("_LightColor0", colour + (1.0,))
+        self.set("_MainLightPosition", direction + (0.0,))
+        self.set("_MainLightColor", colour + (1.0,))
+        self.set("unity_LightData", (0.0, 0.0, 1.0, 0.0))
+        self.set("_AdditionalLightsCount", (0.0, 0.0, 0.0, 0.0))
+        self.set("unity_ProbesOcclusion", (1.0, 1.0, 1.0, 1.0))
+        sh = np.zeros((7, 4)) if lights.sh is None else np.asarray(lights.sh, np.float64).reshape(7, 4)
+        for name, value in zip(("unity_SHAr", "unity_SHAg", "unity_SHAb", "unity_SHBr", "unity_SHBg", "unity_SHBb",
+                                "unity_SHC"), sh):
+            self.set(name, tuple(float(v) for v in value))
+        self.set("_Color", tuple(float(c) for c in albedo))
+        self.set("_MainTex_ST", (1.0, 1.0, 0.0, 0.0))
+        self.set("_BumpScale", 1.0)
+        # No fog: Unity's fog keywords are off; a stand-in that mixes anyway mixes nothing in.
+        self.set("unity_FogParams", (0.0, 0.0, 0.0, 1.0))
+        self.set("unity_FogColor", (0.0, 0.0, 0.0, 0.0))
+        self.set("_WorldSpaceCameraPos", tuple(float(c) for c in camera))
+        self.set("_ScaledScreenParams", (float(width), float(height), 1.0 + 1.0 / width, 1.0 + 1.0 / height))
+        self.set("_ScreenParams", (float(width), float(height), 1.0 + 1.0 / width, 1.0 + 1.0 / height))
+
+        colour_target = ctx.texture((width, height), 4, dtype="f4")
+        depth = ctx.depth_renderbuffer((width, height))
+        fbo = ctx.framebuffer(color_attachments=[colour_target], depth_attachment=depth)
+        fbo.use()
+        fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+        ids = np.arange(m.vertex_count, dtype=np.float32)
+        uv3 = np.stack([ids, np.zeros_like(ids)], axis=1)
+        uv = np.zeros((m.vertex_count, 2), np.float32) if uv is None else np.ascontiguousarray(uv, np.float32)
+        buffers = [ctx.buffer(uv3.tobytes()), ctx.buffer(uv.tobytes())]
+        content = []
+        for name in self.program:
+            if isinstance(self.program[name], moderngl.Attribute):
+                if name.endswith("uv3"):
+                    content.append((buffers[0], "2f", name))
+                elif name.endswith("_uv"):
+                    content.append((buffers[1], "2f", name))
+        index = ctx.buffer(faces.tobytes())
+        vao = ctx.vertex_array(self.program, content, index_buffer=index, index_element_size=4)
+        for unit, sampler in self.samplers:
+            sampler.use(unit)
+        vao.render(moderngl.TRIANGLES)
+        error = ctx.error
+        if error != "GL_NO_ERROR":
+            raise RuntimeError("drawing the %s pass failed: %s" % (self.shader_pass.name, error))
+        color = np.frombuffer(colour_target.read(), np.float32).reshape(height, width, 4).copy()
+
+        # The same clip positions again, each corner with its weights and its triangle's index.
+        ids_program = ctx.program(vertex_shader=_ID_VERTEX, fragment_shader=_ID_FRAGMENT)
+        corners = np.ascontiguousarray(clip[faces.reshape(-1)], np.float32)
+        weights = np.tile(np.eye(3, dtype=np.float32), (len(faces), 1))
+        triangle = np.repeat(np.arange(len(faces), dtype=np.float32), 3)
+        id_buffers = [ctx.buffer(corners.tobytes()), ctx.buffer(weights.tobytes()), ctx.buffer(triangle.tobytes())]
+        id_vao = ctx.vertex_array(ids_program, [(id_buffers[0], "4f", "clip"), (id_buffers[1], "3f", "corner"),
+                                                (id_buffers[2], "1f", "triangle")])
+        fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        id_vao.render(moderngl.TRIANGLES)
+        error = ctx.error
+        if error != "GL_NO_ERROR":
+            raise RuntimeError("drawing the triangle ids failed: " + error)
+        ids_image = np.frombuffer(colour_target.read(), np.float32).reshape(height, width, 4)
+        ctx.disable(moderngl.DEPTH_TEST)
+        # A live framebuffer bound before this one goes: moderngl rebinds the last one it bound
+        # after making a framebuffer, and a released one is an invalid operation then.
+        self.fbo.use()
+        for thing in [vao, id_vao, index, fbo, depth, colour_target, ids_program] + buffers + id_buffers:
+            thing.release()
+        self._use(self._feedback)
+        return Rendering(color=color, triangle=np.rint(ids_image[..., 3]).astype(np.int64) - 1,
+                         barycentric=ids_image[..., :3].copy(), clip=clip)
 
 
 # Options whose value may start with "-" (negative seconds, offsets): argparse would take
@@ -502,14 +780,24 @@ def _out_problem(out: Path) -> Optional[str]:
 
 def _save(out: Path, data: np.ndarray):
     """Writes ``data`` to exactly ``out``, replacing it only once the whole file is written."""
-    partial = out.with_name(".%s.partial-%d" % (out.name, os.getpid()))
+    _save_all([(out, data)])
+
+
+def _save_all(files):
+    """Writes each (path, data) of ``files`` to exactly its path: every file is written in full
+    beside its path first, and only then do they replace the paths (nothing is replaced when
+    one cannot be written)."""
+    partials = [(out.with_name(".%s.partial-%d" % (out.name, os.getpid())), out, data) for out, data in files]
     try:
-        with open(partial, "wb") as f:
-            np.save(f, data)
-        os.replace(partial, out)
+        for partial, _, data in partials:
+            with open(partial, "wb") as f:
+                np.save(f, data)
+        for partial, out, _ in partials:
+            os.replace(partial, out)
     finally:
-        if partial.exists():
-            partial.unlink()
+        for partial, _, _ in partials:
+            if partial.exists():
+                partial.unlink()
 
 
 def _first_line(error: Exception) -> str:
@@ -523,12 +811,16 @@ def _first_line(error: Exception) -> str:
 
 def main(argv=None) -> int:
     """gpuanim-play BUNDLE --clip NAME --times T1,T2,... [--mode loop|once|pingpong]
-    [--pipeline builtin|urp] [--copies N] [--package DIR] [--library TARGET] --out positions.npy
+    [--pipeline builtin|urp] [--lighting unlit|lit] [--copies N] [--package DIR] [--library TARGET]
+    --out positions.npy [--normals-out normals.npy]
 
     Writes the decoded object-space positions ``[times, vertices, 3]`` (with ``--copies N``
     above 1: ``[times, copies, vertices, 3]``) as computed by the shader's vertex stage on
     llvmpipe, to exactly the --out file (it must end in .npy, its folder must exist; an
-    existing file is replaced).
+    existing file is replaced). With --lighting lit the lit shader's pass runs (GPUAnimBaker/Lit,
+    GPUAnimBaker/URP/Lit; by default its forward pass) and --normals-out FILE.npy also writes the
+    vertex stage's object-space normals, unit vectors shaped like the positions, under the same
+    rules; the bundle must be baked with normals.
 
     --library TARGET compiles the pass against Unity's real shader libraries (urp-10.10.1/gles3,
     urp-10.10.1/vulkan, builtin-2019.4.1/glcore, ...: the URP or Built-in copies in shared/
@@ -546,6 +838,7 @@ def main(argv=None) -> int:
 
         gpuanim-play /tmp/Fox-rgb24 --clip Run --times 0,0.25,0.5 --out run.npy
         gpuanim-play /tmp/Fox-rgb24 --clip Run --times -0.5,-0.25 --out before.npy
+        gpuanim-play /tmp/Fox-normals --clip Run --times 0,0.25 --lighting lit --out run.npy --normals-out run-normals.npy
     """
     import argparse
 
@@ -566,7 +859,11 @@ def main(argv=None) -> int:
                         help="comma-separated finite seconds (the shader clock, _GPUAnimTime); may be negative")
     parser.add_argument("--mode", default="loop", choices=sorted(PLAY_KEYWORDS))
     parser.add_argument("--pipeline", default="builtin", choices=sorted(PIPELINES))
-    parser.add_argument("--pass", dest="pass_name", default="Unlit", metavar="PASS", help="shader pass (Unlit, ShadowCaster, DepthOnly)")
+    parser.add_argument("--lighting", default="unlit", choices=sorted(LIGHTINGS),
+                        help="the unlit shader (default) or the lit one, which also decodes the baked normals")
+    parser.add_argument("--pass", dest="pass_name", default=None, metavar="PASS",
+                        help="shader pass (default: the forward pass, %s; also ShadowCaster, DepthOnly, ...)"
+                        % ", ".join("%s %s: %s" % (l, p, DEFAULT_PASSES[(p, l)]) for p, l in sorted(DEFAULT_PASSES)))
     parser.add_argument("--display", default="normal", choices=sorted(DISPLAY_KEYWORDS))
     parser.add_argument("--copies", type=_copies, default=1, metavar="N",
                         help="afterimage copies, 1 (default) to %d (IndexFormatRule.MaxCopies)" % MAX_COPIES)
@@ -581,10 +878,22 @@ def main(argv=None) -> int:
                         help="the package folder whose Shaders/ to run (default: this checkout, else the installed copy)")
     parser.add_argument("--out", type=Path, required=True, metavar="FILE.npy",
                         help="the .npy file to write: exactly this path; its folder must exist")
+    parser.add_argument("--normals-out", type=Path, default=None, metavar="FILE.npy",
+                        help="also write the object-space normals (with --lighting lit, of a bundle baked with "
+                             "normals) to this .npy file, under the same rules as --out")
     args = parser.parse_args(_glue_signed_values(list(sys.argv[1:] if argv is None else argv)))
     problem = _out_problem(args.out)
     if problem:
         parser.error("argument --out: " + problem)
+    if args.normals_out is not None:
+        problem = _out_problem(args.normals_out)
+        if problem:
+            parser.error("argument --normals-out: " + problem)
+        if args.lighting != "lit":
+            parser.error("argument --normals-out: the %s shader decodes no normals; pass --lighting lit"
+                         % args.lighting)
+        if os.path.abspath(args.normals_out) == os.path.abspath(args.out):
+            parser.error("argument --normals-out: %s is the --out file too; give each its own file" % args.normals_out)
 
     from .errors import BundleError
     package = None
@@ -609,7 +918,15 @@ def main(argv=None) -> int:
     with compiler:
         try:
             player = Player(args.bundle, args.clip, args.pipeline, args.mode, args.display, args.pass_name,
-                            hardware_blend=not args.no_hardware_blend, compiler=compiler, library=args.library)
+                            hardware_blend=not args.no_hardware_blend, compiler=compiler, library=args.library,
+                            lighting=args.lighting)
+            if args.normals_out is not None and not player.has_normals:
+                fail(2, "argument --normals-out: %s stores no normals (its manifest has no normal stream); bake it "
+                        "with normals (the job key normals set to true, or the bake window's Normals option) or "
+                        "leave out --normals-out" % args.bundle)
+            if args.normals_out is not None and "normalWS" not in [h for _, h, _ in player.outputs]:
+                fail(2, "argument --normals-out: the %s pass outputs no normal; leave out --pass for the forward pass"
+                     % player.shader_pass.name)
             after = Afterimage(args.copies, args.fade_step, args.anim_step, args.offset_step)
             result = player.run(args.times, after)
         except BundleError as e:
@@ -631,13 +948,28 @@ def main(argv=None) -> int:
     if not np.isfinite(data).all():
         fail(1, "%s: the shader gave non-finite positions; the bundle's maps or manifest hold non-finite values "
                 "(run gpuanim-check on it); nothing written" % args.bundle)
+    files = [(args.out, data)]
+    if args.normals_out is not None:
+        normals = result.normals[:, 0]
+        normals = normals[:, 0] if args.copies == 1 else normals
+        if not np.isfinite(normals).all():
+            fail(1, "%s: the shader gave non-finite normals (run gpuanim-check on the bundle); nothing written"
+                 % args.bundle)
+        files.append((args.normals_out, normals))
     try:
-        _save(args.out, data)
+        _save_all(files)
     except OSError as e:
-        fail(2, "argument --out: %s: cannot write (%s)" % (args.out, e.strerror or e))
+        name = Path(e.filename).name if e.filename else ""
+        failed = next(((flag, path) for flag, path in (("--normals-out", args.normals_out), ("--out", args.out))
+                       if path is not None and name in (path.name, ".%s.partial-%d" % (path.name, os.getpid()))),
+                      ("--out", args.out))
+        fail(2, "argument %s: %s: cannot write (%s)" % (failed[0], failed[1], e.strerror or e))
     axes = "times x vertices x xyz" if data.ndim == 3 else "times x copies x vertices x xyz"
     print("wrote %s: %s positions (%s) from the %s %s pass" % (args.out, "x".join(map(str, data.shape)), axes,
                                                               args.pipeline, player.shader_pass.name))
+    if args.normals_out is not None:
+        print("wrote %s: %s object-space normals (%s) from the %s %s pass"
+              % (args.normals_out, "x".join(map(str, normals.shape)), axes, args.pipeline, player.shader_pass.name))
     return 0
 
 

@@ -14,6 +14,9 @@ GENERATOR = "<meta name='generator' content='gpuanim-check'>"
 _MARK = re.compile(rb"""<meta\s+name=["']generator["']\s+content=["']gpuanim-check["']""")
 # How far into an index.html the mark is looked for.
 MARK_WITHIN = 4096
+# What the page says in place of the lit picture (pictures.lit_sheet) for a bundle without normals.
+NO_LIT_PICTURE = ("No lit picture: this bundle stores no normals. Bake it with normals (job key "
+                  "\"normals\": true, or the bake window's Normals option) for one.")
 
 
 def check_report_folder(root: Path) -> Optional[BundleError]:
@@ -101,6 +104,8 @@ def write_index(root: Path, bundles: List[Dict[str, Any]], summary: str) -> Path
                          f"[{e(f['rule'])}]: {e(f['message'])}</li>")
         parts.append("</ul>")
         parts += [f"<div><img src='{e(p)}' alt='{e(p)}'></div>" for p in b.get("pictures", [])]
+        if "pictures" in b and "normals" not in b:
+            parts.append(f"<p class='nolit'>{e(NO_LIT_PICTURE)}</p>")
     path = Path(root) / "index.html"
     # Through a temporary file: a failed write (a full disk) leaves the old page
     # or none, never a half one that a re-run would take for someone else's.

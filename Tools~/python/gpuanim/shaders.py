@@ -37,8 +37,16 @@ from typing import Dict, List, Optional, Sequence, Tuple, Union
 from . import unitylib
 from .unitylib import STAND_IN, LibraryError, LibraryTarget, library_target
 
-# The shaders of the package, by pipeline (file names under Shaders/).
+# The shaders of the package, by pipeline (file names under Shaders/): the unlit ones, and the lit
+# ones (baked normals; `LIGHTINGS`).
 PIPELINES = {"builtin": "GPUAnimUnlit.shader", "urp": "GPUAnimUnlitURP.shader"}
+LIT_PIPELINES = {"builtin": "GPUAnimLit.shader", "urp": "GPUAnimLitURP.shader"}
+LIGHTINGS = {"unlit": PIPELINES, "lit": LIT_PIPELINES}
+# Every shader as (pipeline, lighting), unlit first.
+SHADER_KINDS = [(pipeline, lighting) for lighting in LIGHTINGS for pipeline in LIGHTINGS[lighting]]
+# The pass a player runs when none is named: each shader's forward (colour) pass.
+DEFAULT_PASSES = {("builtin", "unlit"): "Unlit", ("urp", "unlit"): "Unlit",
+                  ("builtin", "lit"): "ForwardBase", ("urp", "lit"): "ForwardLit"}
 
 HERE = Path(__file__).resolve().parent
 # The checkout this module would sit in: <repo>/Tools~/python/gpuanim/shaders.py.
@@ -75,8 +83,9 @@ class PackageFiles:
     def shaders(self) -> Path:
         return self.root / "Shaders"
 
-    def shader_file(self, pipeline: str) -> Path:
-        return self.shaders / PIPELINES[pipeline]
+    def shader_file(self, pipeline: str, lighting: str = "unlit") -> Path:
+        """The .shader file of a pipeline's unlit or lit shader."""
+        return self.shaders / LIGHTINGS[lighting][pipeline]
 
 
 def _problem(root: Path) -> Optional[str]:
@@ -143,7 +152,13 @@ def default_package() -> PackageFiles:
 
 def __getattr__(name):
     """The default package's paths, looked up on first use so that importing this module never
-    fails: REPO_ROOT (its root), SHADERS, STUB_INCLUDES, PACKAGE_NAME and SHADER_FILES."""
+    fails: REPO_ROOT (its root), SHADERS, STUB_INCLUDES, PACKAGE_NAME, SHADER_FILES (the unlit shaders by
+    pipeline), LIT_SHADER_FILES (the lit ones) and ALL_SHADER_FILES (every shader by (pipeline, lighting))."""
+    if name in ("LIT_SHADER_FILES", "ALL_SHADER_FILES"):
+        package = default_package()
+        if name == "LIT_SHADER_FILES":
+            return {p: package.shader_file(p, "lit") for p in LIT_PIPELINES}
+        return {kind: package.shader_file(*kind) for kind in SHADER_KINDS}
     if name in ("REPO_ROOT", "SHADERS", "STUB_INCLUDES", "PACKAGE_NAME", "SHADER_FILES"):
         package = default_package()
         return {"REPO_ROOT": package.root, "SHADERS": package.shaders, "STUB_INCLUDES": package.includes,
@@ -159,6 +174,18 @@ SHORTCUTS = {
     "multi_compile_instancing": ["", unitylib.INSTANCING_KEYWORD],
     "multi_compile_fog": ["", "FOG_LINEAR", "FOG_EXP", "FOG_EXP2"],
     "multi_compile_shadowcaster": ["SHADOWS_DEPTH", "SHADOWS_CUBE"],
+}
+# Shortcuts that stand for several keyword groups (the Built-in RP's forward-lighting sets), as
+# the harness models them: one group per independent choice, so a variant count is the product
+# of the groups' options (Unity compiles at most that many; it skips combinations no light makes).
+# ForwardBase, as the lit shader declares it (nolightmap nodirlightmap nodynlightmap, and
+# skip_variants of the shadowmask keywords): always the directional main light; its screen-space
+# shadows; light probes; the four per-vertex lights. ForwardAdd with every shadow (shadowmask
+# skipped as well): the light's kind, its shadows, soft shadows.
+GROUP_SHORTCUTS = {
+    "multi_compile_fwdbase": [["DIRECTIONAL"], ["", "SHADOWS_SCREEN"], ["", "LIGHTPROBE_SH"], ["", "VERTEXLIGHT_ON"]],
+    "multi_compile_fwdadd_fullshadows": [["POINT", "DIRECTIONAL", "SPOT", "POINT_COOKIE", "DIRECTIONAL_COOKIE"],
+                                         ["", "SHADOWS_DEPTH", "SHADOWS_SCREEN", "SHADOWS_CUBE"], ["", "SHADOWS_SOFT"]],
 }
 
 STAGES = {"vert": "vertex", "frag": "fragment"}
@@ -183,7 +210,7 @@ class KeywordGroup:
         """Set by Unity (instancing, fog, shadows, URP's global keywords such as
         _CASTING_PUNCTUAL_LIGHT_SHADOW) rather than by the material: a multi_compile shortcut or a
         global multi_compile. The package's own keywords are local (``*_local``) or shader_feature."""
-        if self.pragma in SHORTCUTS:
+        if self.pragma in SHORTCUTS or self.pragma in GROUP_SHORTCUTS:
             return True
         return self.pragma.startswith("multi_compile") and "_local" not in self.pragma
 
@@ -237,8 +264,13 @@ def parse_shader(path: Path) -> Shader:
                 target = words[2]
             elif kind in SHORTCUTS:
                 groups.append(KeywordGroup(kind, list(SHORTCUTS[kind])))
+            elif kind in GROUP_SHORTCUTS:
+                groups.extend(KeywordGroup(kind, list(options)) for options in GROUP_SHORTCUTS[kind])
             elif kind.startswith("multi_compile") or kind.startswith("shader_feature"):
                 options = ["" if w == "_" else w for w in words[2:]]
+                if kind.startswith("shader_feature") and len(options) == 1:
+                    # One keyword of a shader_feature is a toggle, as in Unity: "_ KEYWORD".
+                    options = [""] + options
                 groups.append(KeywordGroup(kind, options))
         shader.passes.append(ShaderPass(pass_name.group(1) if pass_name else "pass%d" % i, program.group(2),
                                         entry, groups, target, program.group(1) == "CGPROGRAM"))

@@ -51,6 +51,8 @@ CORE_MACROS = "Packages/com.unity.render-pipelines.core/ShaderLibrary/Macros.hls
 # What Unity puts before every CGPROGRAM (HLSLPROGRAM gets nothing).
 CG_AUTO_INCLUDES = ("HLSLSupport.cginc", "UnityShaderVariables.cginc", "UnityShaderUtilities.cginc")
 BOM = b"\xef\xbb\xbf"
+# A #warning directive, which Unity's compilers print and glslang refuses ("invalid directive").
+WARNING_DIRECTIVE = re.compile(rb"^([ \t]*)#([ \t]*)warning\b", re.M)
 LIBRARY_SUFFIXES = (".hlsl", ".cginc", ".glslinc", ".inc")
 
 
@@ -203,14 +205,24 @@ HALF_OVERLOADS["17.2.0"] = HALF_OVERLOADS["12.1.0"] + [
 # A definition of NAME that takes or returns half: "half3 NAME(half3 v)", "bool NAME(half3 v)".
 HALF_DEFINITION = r"^\s*(?:(?:half|min16float)\d?\s+%s\s*\(|\w+\s+%s\s*\([^)]*\b(?:half|min16float)\d?\s)"
 
+# The same collision in the files URP's Lighting.hlsl reads (the lit shaders' ambient probe): on
+# mobile APIs (HAS_HALF; Core 17: !HALF_IS_FLOAT) Core defines half overloads of the SH functions
+# beside the float ones. version -> [(file under Packages/, [function names])]; an include hook
+# at that file's path renames each half definition while the file is read (`Libraries.hook_root`).
+ENTITY_LIGHTING = "com.unity.render-pipelines.core/ShaderLibrary/EntityLighting.hlsl"
+LIGHTING_HALF_OVERLOADS = {v: [(ENTITY_LIGHTING, ["SampleSH9"])] for v in ("7.7.1", "10.10.1", "12.1.0", "13.0.0")}
+LIGHTING_HALF_OVERLOADS["17.2.0"] = [("com.unity.render-pipelines.core/ShaderLibrary/SphericalHarmonics.hlsl",
+                                      ["SampleSH9", "SampleSH4_L1"])]
+
 
 def _library_files(root: Path) -> List[Path]:
     return sorted(p for p in root.rglob("*") if p.suffix in LIBRARY_SUFFIXES and p.is_file())
 
 
-def _half_overload_renames(root: Path, overloads) -> str:
-    """Renames the half definitions of ``overloads`` while URP's Core.hlsl is included, then
-    lets the names be (the float overloads keep them).
+def _half_overload_renames(root: Path, overloads, include: str = URP_CORE) -> str:
+    """Renames the half definitions of ``overloads`` while ``include`` (URP's Core.hlsl, or the
+    Unity file an include hook wraps) is included, then lets the names be (the float overloads
+    keep them).
 
     glslang's preprocessor has no variadic macros, so the rename is keyed by line: while Core
     is read, NAME is a macro that expands to GPUANIM_L_NAME_<__LINE__>, defined for every line of
@@ -237,7 +249,7 @@ def _half_overload_renames(root: Path, overloads) -> str:
                 for i, line in enumerate(text, 1):
                     if token.search(line):
                         uses.setdefault(i, set()).add("rename" if (p == path and i == hits[0]) else "keep")
-    out = ["#define GPUANIM_CAT_(a, b) a##b", "#define GPUANIM_CAT(a, b) GPUANIM_CAT_(a, b)"]
+    out = ["#ifndef GPUANIM_CAT", "#define GPUANIM_CAT_(a, b) a##b", "#define GPUANIM_CAT(a, b) GPUANIM_CAT_(a, b)", "#endif"]
     for name, uses in lines_of.items():
         for line, kinds in sorted(uses.items()):
             if len(kinds) > 1:
@@ -245,7 +257,7 @@ def _half_overload_renames(root: Path, overloads) -> str:
                                    "another file; the line-keyed rename cannot tell them apart" % (root, line, name))
             out.append("#define GPUANIM_L_%s_%d %s" % (name, line, name + "_glslang_half" if "rename" in kinds else name))
         out.append("#define %s GPUANIM_CAT(GPUANIM_L_%s_, __LINE__)" % (name, name))
-    out.append('#include "%s"' % URP_CORE)
+    out.append('#include "%s"' % include)
     out += ["#undef %s" % name for name in lines_of]
     return "\n".join(out) + "\n"
 
@@ -326,6 +338,16 @@ WORKAROUNDS = {
                     "without #undef after Input.hlsl:152 defined it; FXC/DXC warn, glslang stops: an include hook "
                     "undefines both before UnityInstancing.hlsl and restores Input.hlsl's definitions after it "
                     "where it did not define them"),
+    "lighting-half-overloads": ("urp, all versions (matters on gles3)",
+                                "on mobile APIs Core defines a half overload of SampleSH9 beside the float one "
+                                "(EntityLighting.hlsl; Core 17: SphericalHarmonics.hlsl), which URP's Lighting.hlsl "
+                                "reads for the ambient probe: an include hook at that file's path renames the half "
+                                "definition while the file is read, as half-overloads does for Core.hlsl"),
+    "warning-directive": ("urp 17.2.0",
+                          "glslang has no #warning directive ('invalid directive: warning'), which Unity's "
+                          "compilers print as a warning: URP 17's ForwardPlusKeyword.deprecated.hlsl warns of the "
+                          "_FORWARD_PLUS keyword (and UnityGBuffer.hlsl of deprecated macros); those files are "
+                          "compiled from a copy with each #warning line made a comment"),
     "float1": ("builtin 2019.4.1",
                "glslang cannot assign to a swizzle of a float1, which UnityCG's UNITY_TRANSFER_FOG does "
                "(o.fogCoord.x = ..., UnityCG.cginc:1027, fog variants): float1 is defined as float"),
@@ -362,12 +384,15 @@ class Libraries:
 
     def include_root(self, target: LibraryTarget) -> Path:
         """The include root to compile with: the library itself, or, where some file starts with a
-        byte-order mark, a tree of links to it in the work folder with those files copied without it."""
+        byte-order mark ("bom") or holds a ``#warning`` directive ("warning-directive"), a tree of
+        links to it in the work folder with those files copied without the mark and with each
+        ``#warning`` line turned into a comment."""
         if target.library not in self._roots:
             root = self.source_root(target)
             files = _library_files(root)
-            marked = [p for p in files if p.read_bytes()[:3] == BOM]
-            if not marked or "bom" in self.disabled:
+            marked = set() if "bom" in self.disabled else {p for p in files if p.read_bytes()[:3] == BOM}
+            warned = set() if "warning-directive" in self.disabled else set(self.warning_files(target))
+            if not marked and not warned:
                 self._roots[target.library] = root
             else:
                 mirror = self.work / "unity" / target.library
@@ -376,20 +401,39 @@ class Libraries:
                     if copy.exists() or copy.is_symlink():
                         continue
                     copy.parent.mkdir(parents=True, exist_ok=True)
-                    if path in marked:
-                        copy.write_bytes(path.read_bytes()[3:])
+                    if path in marked or path in warned:
+                        data = path.read_bytes()
+                        if path in marked:
+                            data = data[3:]
+                        if path in warned:
+                            data = WARNING_DIRECTIVE.sub(rb"\1// (gpuanim: glslang has no #warning) #\2warning", data)
+                        copy.write_bytes(data)
                     else:
                         copy.symlink_to(path)
                 self._roots[target.library] = mirror
         return self._roots[target.library]
 
+    def warning_files(self, target: LibraryTarget) -> List[Path]:
+        """The library files with a ``#warning`` directive (the "warning-directive" workaround)."""
+        return [p for p in _library_files(self.source_root(target)) if WARNING_DIRECTIVE.search(p.read_bytes())]
+
     def hook_root(self, target: LibraryTarget) -> Optional[Path]:
         """The folder of the target's include hooks (`INCLUDE_HOOKS`), to put ahead of its
         library on the include path (None: it has none)."""
         if target.library not in self._hooks:
-            hooks = [] if "prev-matrix" in self.disabled else INCLUDE_HOOKS.get(target.version, [])
-            folder = self.work / "hooks" / target.library if hooks else None
-            root = self.include_root(target) if hooks else None
+            hooks = [] if "prev-matrix" in self.disabled else list(INCLUDE_HOOKS.get(target.version, []))
+            renames = [] if "lighting-half-overloads" in self.disabled else LIGHTING_HALF_OVERLOADS.get(target.version, [])
+            folder = self.work / "hooks" / target.library if hooks or renames else None
+            root = self.include_root(target) if hooks or renames else None
+            for relative, names in renames:
+                real = root / "Packages" / relative
+                if not real.is_file():
+                    raise LibraryError("%s: no %s; the lighting half-overload hook no longer fits" % (root, relative))
+                hook = folder / "Packages" / relative
+                hook.parent.mkdir(parents=True, exist_ok=True)
+                hook.write_text("// gpuanim include hook (Tools~/shaders/README.md): lighting-half-overloads\n"
+                                + _half_overload_renames(self.source_root(target), [(relative, names)],
+                                                         os.path.relpath(real, hook.parent)))
             for relative, before, after in hooks:
                 real = root / "Packages" / relative
                 if not real.is_file():

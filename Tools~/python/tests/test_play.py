@@ -594,6 +594,17 @@ BAD_INPUT = [
     ("times-missing", ["--clip", "Wave", "--out", "x.npy"], ["--times", "required"]),
     ("library-unknown", ["--clip", "Wave", "--times", "0", "--library", "urp-9.9.9/metal", "--out", "x.npy"],
      ["--library", "urp-9.9.9/metal", "urp-10.10.1/gles3"]),
+    ("normals-out-unlit", ["--clip", "Wave", "--times", "0", "--out", "x.npy", "--normals-out", "n.npy"],
+     ["--normals-out", "unlit", "--lighting lit"]),
+    ("normals-out-without-normals", ["--clip", "Wave", "--times", "0", "--lighting", "lit", "--out", "x.npy",
+                                     "--normals-out", "n.npy"], ["--normals-out", "stores no normals", "job key normals set to true"]),
+    ("normals-out-is-out", ["--clip", "Wave", "--times", "0", "--lighting", "lit", "--out", "x.npy",
+                            "--normals-out", "x.npy"], ["--normals-out", "x.npy", "--out file"]),
+    ("normals-out-in-a-missing-folder", ["--clip", "Wave", "--times", "0", "--lighting", "lit", "--out", "x.npy",
+                                         "--normals-out", "no/such/n.npy"], ["--normals-out", "no/such/n.npy", "does not exist"]),
+    ("normals-out-without-npy", ["--clip", "Wave", "--times", "0", "--lighting", "lit", "--out", "x.npy",
+                                 "--normals-out", "n"], ["--normals-out", ".npy"]),
+    ("lighting-unknown", ["--clip", "Wave", "--times", "0", "--lighting", "pbr", "--out", "x.npy"], ["--lighting", "pbr"]),
     ("library-of-the-other-pipeline", ["--clip", "Wave", "--times", "0", "--library", "builtin-2019.4.1/glcore",
                                        "--pipeline", "urp", "--out", "x.npy"],
      ["--library", "builtin-2019.4.1/glcore", "--pipeline builtin"]),
@@ -760,3 +771,95 @@ def test_compiler_removes_its_temp_folder(tmp_path, monkeypatch):
     Compiler(given).close()
     assert given.is_dir(), "a work folder the caller gave was removed"
     assert [p.name for p in tmp_path.iterdir()] == ["given"]
+
+
+@pytest.fixture(scope="module")
+def small_lit(tmp_path_factory):
+    """The small bundle's clip with a normal per vertex (vn lines, f a//a faces, "normals": true),
+    and the unit normals it was baked from, (frames, vertices, 3)."""
+    from gpuanim.testdata import write_obj
+    root = tmp_path_factory.mktemp("small-lit")
+    t = np.linspace(0, 1, SMALL_FRAMES)[:, None, None]
+    positions = np.sin(3 * t + np.arange(SMALL_VERTICES * 3).reshape(1, SMALL_VERTICES, 3))
+    normals = np.cos(2 * t + np.arange(SMALL_VERTICES * 3).reshape(1, SMALL_VERTICES, 3) * 0.7) + 0.1
+    normals = (normals / np.linalg.norm(normals, axis=-1, keepdims=True)).astype(np.float32)
+    faces = np.array([[0, 1, 2], [3, 4, 5]])
+    (root / "frames" / "Wave").mkdir(parents=True)
+    for i in range(SMALL_FRAMES):
+        write_obj(root / "frames" / "Wave" / ("%04d.obj" % i), positions[i], faces, normals[i])
+    job = root / "job.json"
+    job.write_text(json.dumps({"name": "SmallLit", "precision": "rgb24", "layout": "atlas", "maxWidth": 2048,
+                               "normals": True,
+                               "clips": [{"name": "Wave", "length": 1.0, "loop": True, "frames": "frames/Wave"}]}))
+    result = run_bake(job, root / "bundle")
+    assert result.returncode == 0, result.stderr
+    return root / "bundle", normals
+
+
+@pytest.mark.parametrize("pipeline", ["builtin", "urp"])
+def test_normals_out_writes_the_lit_vertex_stages_normals(small_lit, tmp_path, pipeline):
+    """--lighting lit --normals-out: the lit forward pass's object-space normals, [times, vertices, 3],
+    equal to the player's, and within oct24's bound of the baked normals at frame times."""
+    from gpuanim.normals import BOUND_DEGREES, angle_degrees
+    bundle, normals = small_lit
+    (tmp_path / "n.npy").write_bytes(b"old")  # replaced
+    result = play([bundle, "--clip", "Wave", "--times", "0,0.2,0.6", "--lighting", "lit", "--pipeline", pipeline,
+                   "--out", "p.npy", "--normals-out", "n.npy"], tmp_path)
+    assert result.returncode == 0, result.stderr
+    forward = {"builtin": "ForwardBase", "urp": "ForwardLit"}[pipeline]
+    assert result.stdout.splitlines() == [
+        "wrote p.npy: 3x%dx3 positions (times x vertices x xyz) from the %s %s pass" % (SMALL_VERTICES, pipeline, forward),
+        "wrote n.npy: 3x%dx3 object-space normals (times x vertices x xyz) from the %s %s pass"
+        % (SMALL_VERTICES, pipeline, forward)]
+    got = np.load(tmp_path / "n.npy")
+    with Compiler() as compiler:
+        expected = Player(bundle, "Wave", pipeline, compiler=compiler, lighting="lit").run([0.0, 0.2, 0.6])
+    np.testing.assert_array_equal(got, expected.normals[:, 0, 0])
+    np.testing.assert_array_equal(np.load(tmp_path / "p.npy"), expected.positions[:, 0, 0])
+    assert angle_degrees(got, normals[[0, 1, 3]]).max() <= BOUND_DEGREES + 1e-4
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["n.npy", "p.npy"], "a partial file was left behind"
+
+
+def test_normals_out_with_copies_is_shaped_like_the_positions(small_lit, tmp_path):
+    bundle, _ = small_lit
+    result = play([bundle, "--clip", "Wave", "--times", "0.3,0.5", "--lighting", "lit", "--copies", "3", "--display",
+                   "trail", "--anim-step", "0.2", "--out", "p.npy", "--normals-out", "n.npy"], tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "2x3x%dx3 object-space normals (times x copies x vertices x xyz)" % SMALL_VERTICES in result.stdout
+    normals = np.load(tmp_path / "n.npy")
+    assert normals.shape == np.load(tmp_path / "p.npy").shape == (2, 3, SMALL_VERTICES, 3)
+    # Copy k shows the pose 0.2 k s earlier: copy 1 at 0.5 s is the live pose at 0.3 s.
+    np.testing.assert_allclose(normals[1, 1], normals[0, 0], atol=1e-6)
+
+
+def test_normals_out_of_a_pass_without_normals_is_refused(small_lit, tmp_path):
+    bundle, _ = small_lit
+    result = play([bundle, "--clip", "Wave", "--times", "0", "--lighting", "lit", "--pass", "ShadowCaster",
+                   "--out", "p.npy", "--normals-out", "n.npy"], tmp_path)
+    assert_one_line_error(result, "--normals-out", "ShadowCaster", "outputs no normal")
+    assert sorted(tmp_path.iterdir()) == []
+
+
+def test_lit_without_normals_out_writes_positions_of_the_lit_pass(small_lit, tmp_path):
+    """--lighting lit alone plays the lit forward pass: the same positions as the unlit one."""
+    bundle, _ = small_lit
+    for lighting in ("lit", "unlit"):
+        result = play([bundle, "--clip", "Wave", "--times", "0.1,0.7", "--lighting", lighting, "--out",
+                       lighting + ".npy"], tmp_path)
+        assert result.returncode == 0, result.stderr
+        assert ("ForwardBase" if lighting == "lit" else "Unlit") in result.stdout
+    np.testing.assert_allclose(np.load(tmp_path / "lit.npy"), np.load(tmp_path / "unlit.npy"), atol=1e-5)
+
+
+def test_pass_keywords_pick_what_unity_picks():
+    """Of each keyword group the option asked for, else the first; a one-keyword shader_feature off."""
+    from gpuanim.play import pass_keywords
+    from gpuanim.shaders import default_package, parse_shader
+    base = parse_shader(default_package().shader_file("builtin", "lit")).pass_named("ForwardBase")
+    got = pass_keywords(base, ["_PLAY_ONCE", "_DISPLAY_TRAIL", "_PRECISION_HALF", "FOG_EXP"])
+    assert got[0] == "DIRECTIONAL" and "_BLEND_OPAQUE" in got and "_NORMALMAP" not in got
+    assert {"_PLAY_ONCE", "_DISPLAY_TRAIL", "_PRECISION_HALF", "FOG_EXP"} <= set(got)
+    assert not {"_PLAY_LOOP", "_DISPLAY_NORMAL", "SHADOWS_SCREEN", "VERTEXLIGHT_ON"} & set(got)
+    assert "_NORMALMAP" in pass_keywords(base, ["_NORMALMAP"])
+    add = parse_shader(default_package().shader_file("builtin", "lit")).pass_named("ForwardAdd")
+    assert pass_keywords(add, [])[0] == "POINT" and pass_keywords(add, ["SPOT"])[0] == "SPOT"

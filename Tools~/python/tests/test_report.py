@@ -178,3 +178,60 @@ def test_heatmap_rings_and_names_one_bad_texel_of_a_wide_wrapped_map(tmp_path, r
     assert white(picture) > white(good) + 40, "a white ring marks the bad texel"
     assert worst.describe() == f"at texel ({x}, {y}): clip Run, frame 3, vertex {1500 + 1234}, " \
                                f"{worst.steps:.3g} steps"
+
+
+def _lit_bundle(tmp_path, rng, facing: float):
+    """Random clips with faces whose every normal is ``facing`` times the lit picture's light
+    direction, in model space (the view's frame, `pictures._view`, turned back)."""
+    from gpuanim.pictures import LIT_LIGHT, _view
+    clips = random_clips(rng)
+    faces = rng.integers(0, 37, (30, 3))
+    probe = make_bundle(tmp_path / "probe", clips, "rgb24", faces=faces)
+    _, _, to_view = _view(check_bundle(probe.path))
+    basis = to_view(np.eye(3))  # row i: model axis i in the view's frame (orthonormal)
+    light = np.asarray(LIT_LIGHT) / np.linalg.norm(LIT_LIGHT)
+    normal = facing * (light @ basis.T)
+    normals = {k: np.broadcast_to(normal, v.shape).copy() for k, v in clips.items()}
+    return make_bundle(tmp_path / ("towards" if facing > 0 else "away"), clips, "rgb24", faces=faces,
+                       normals=normals)
+
+
+def test_lit_picture_is_shaded_from_the_decoded_normals(tmp_path, rng):
+    """A bundle with normals gets lit.png: Lambert from its decoded normals, so normals towards the
+    light draw the model bright (albedo) and normals away from it dark (the ambient term only)."""
+    from gpuanim.pictures import LIT_PICTURE
+    mean = {}
+    for facing in (1.0, -1.0):
+        fake = _lit_bundle(tmp_path, np.random.default_rng(7), facing)
+        report = check_bundle(fake.path)
+        assert report.passed and report.manifest.normals == "oct24"
+        assert all(p.normals is not None and p.normals.shape == p.decoded.shape for p in report.previews)
+        written = write_pictures(report, tmp_path / "pictures" / str(facing))
+        assert [p.name for p in written][-1] == LIT_PICTURE
+        picture = np.asarray(Image.open(written[-1]).convert("RGB")).astype(int)
+        assert picture.shape[1] >= 600
+        # The first cell (below the title row and the cell's caption): the mesh is what is not its grey.
+        from gpuanim.pictures import CELL
+        cell = picture[44 + 18:44 + 18 + CELL, 8:8 + CELL]
+        mesh = np.any(cell != 235, axis=2)
+        assert 0.01 < mesh.mean() < 0.9, mesh.mean()
+        mean[facing] = cell[mesh][:, 0].mean()
+    # Bright: 0.85 x 255 = 217 in red; dark: the ambient 0.22 of it, 48.
+    assert mean[1.0] > 150 and mean[-1.0] < 70, mean
+
+
+def test_no_lit_picture_without_normals_and_the_page_says_so(tmp_path, rng, run_cli):
+    from gpuanim.pictures import LIT_PICTURE
+    from gpuanim.reportdir import NO_LIT_PICTURE
+    plain = make_bundle(tmp_path / "plain", random_clips(rng), "rgb24", faces=rng.integers(0, 37, (30, 3)))
+    assert LIT_PICTURE not in [p.name for p in write_pictures(check_bundle(plain.path), tmp_path / "p")]
+    lit = _lit_bundle(tmp_path, rng, 1.0)
+    result = run_cli(plain.path, lit.path, "--report", tmp_path / "report")
+    assert result.returncode == 0, result.stderr
+    page = (tmp_path / "report" / "index.html").read_text(encoding="utf-8")
+    import html
+    assert page.count(html.escape(NO_LIT_PICTURE)) == 1
+    plain_part, lit_part = page.split("<h2")[1:3]
+    assert html.escape(NO_LIT_PICTURE) in plain_part and LIT_PICTURE not in plain_part
+    assert "towards/" + LIT_PICTURE in lit_part
+    assert (tmp_path / "report" / "towards" / LIT_PICTURE).is_file()

@@ -8,7 +8,8 @@ from concurrent.futures import ThreadPoolExecutor
 import pytest
 
 import conftest
-from gpuanim.shaders import REPO_ROOT, SHADER_FILES, SHADERS, Compiler, parse_shader, variants
+from gpuanim.shaders import (ALL_SHADER_FILES, LIT_SHADER_FILES, REPO_ROOT, SHADER_FILES, SHADERS, Compiler,
+                             parse_shader, variants)
 
 pytestmark = pytest.mark.skipif(shutil.which("glslangValidator") is None,
                                 reason="glslang is not installed; run bash .ci/setup")
@@ -26,11 +27,11 @@ def properties(shader_text):
 def test_every_variant_compiles_for_both_targets(tmp_path):
     compiler = Compiler(tmp_path)
     jobs, lines = [], []
-    for pipeline, path in SHADER_FILES.items():
+    for (pipeline, lighting), path in ALL_SHADER_FILES.items():
         for shader_pass in parse_shader(path).passes:
             for stage in ("vert", "frag"):
                 combos = variants(compiler, shader_pass, stage)
-                lines.append("%s %s %s: %d variants" % (pipeline, shader_pass.name, stage, len(combos)))
+                lines.append("%s %s %s %s: %d variants" % (pipeline, lighting, shader_pass.name, stage, len(combos)))
                 jobs += [(shader_pass, stage, c) for c in combos]
 
     def compile_one(job):
@@ -40,15 +41,18 @@ def test_every_variant_compiles_for_both_targets(tmp_path):
 
     with ThreadPoolExecutor(4) as pool:
         outputs = list(pool.map(compile_one, jobs))
-    assert len(outputs) == len(jobs) > 600
+    assert len(outputs) == len(jobs) > 1200
+    # The lit shaders' every pass is in the sweep.
+    for (pipeline, lighting), path in ALL_SHADER_FILES.items():
+        assert any(job[0].program == p.program for p in parse_shader(path).passes for job in jobs), (pipeline, lighting)
     assert all(o[0].startswith("#version 330") and o[1].startswith("#version 300 es") for o in outputs)
     conftest.MEASUREMENTS.extend(lines)
     conftest.MEASUREMENTS.append("shader variants: %d compiled to SPIR-V, GLSL 330 and GLSL ES 300" % len(jobs))
 
 
-@pytest.mark.parametrize("pipeline", sorted(SHADER_FILES))
-def test_every_program_targets_shader_model_3(pipeline):
-    shader = parse_shader(SHADER_FILES[pipeline])
+@pytest.mark.parametrize("kind", sorted(ALL_SHADER_FILES), ids="-".join)
+def test_every_program_targets_shader_model_3(kind):
+    shader = parse_shader(ALL_SHADER_FILES[kind])
     assert shader.passes
     for shader_pass in shader.passes:
         assert shader_pass.target == "3.0", shader_pass.name
@@ -80,13 +84,25 @@ def test_both_shaders_have_the_same_properties():
     builtin = properties(SHADER_FILES["builtin"].read_text())
     urp = properties(SHADER_FILES["urp"].read_text())
     assert builtin == urp and len(builtin) > 15
+    # The lit pair: the same properties in both pipelines, the unlit ones and the lit ones.
+    lit_builtin = properties(LIT_SHADER_FILES["builtin"].read_text())
+    lit_urp = properties(LIT_SHADER_FILES["urp"].read_text())
+    assert lit_builtin == lit_urp
+    assert set(urp) < set(lit_urp)
+    assert {name for name, _ in set(lit_urp) - set(urp)} == set(lit_only_names())
 
 
-def test_urp_material_properties_are_all_in_unity_per_material():
-    text = (SHADERS / "GPUAnimUnlitURPInput.hlsl").read_text()
+# The URP shaders and the input file every pass of each includes.
+URP_INPUTS = {"unlit": "GPUAnimUnlitURPInput.hlsl", "lit": "GPUAnimLitURPInput.hlsl"}
+
+
+@pytest.mark.parametrize("lighting", sorted(URP_INPUTS))
+def test_urp_material_properties_are_all_in_unity_per_material(lighting):
+    shader_file = ALL_SHADER_FILES[("urp", lighting)]
+    text = (SHADERS / URP_INPUTS[lighting]).read_text()
     cbuffer = text[text.index("CBUFFER_START(UnityPerMaterial)"):text.index("CBUFFER_END")]
     declared = set(re.findall(r"\b(_\w+);", cbuffer))
-    for name, kind in properties(SHADER_FILES["urp"].read_text()):
+    for name, kind in properties(shader_file.read_text()):
         if name in RENDER_STATE:
             continue
         if kind == "2D":  # a texture, outside the cbuffer: sampler2D or Core's TEXTURE2D macros
@@ -95,34 +111,66 @@ def test_urp_material_properties_are_all_in_unity_per_material():
         assert name in declared, "%s is not in UnityPerMaterial" % name
     assert "_MainTex_ST" in declared and "_AnimMap_TexelSize" in declared
     # One CBUFFER, in the input file every pass includes.
-    passes = SHADER_FILES["urp"].read_text().count("#include \"Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPInput.hlsl\"")
-    assert passes == len(parse_shader(SHADER_FILES["urp"]).passes)
-    for path in SHADERS.glob("GPUAnimUnlitURP*Pass.hlsl"):
+    include = "#include \"Packages/com.gpuanimbaker.baker/Shaders/%s\"" % URP_INPUTS[lighting]
+    passes = shader_file.read_text().count(include)
+    assert passes == len(parse_shader(shader_file).passes)
+    for path in list(SHADERS.glob("GPUAnimUnlitURP*Pass.hlsl")) + list(SHADERS.glob("GPUAnimLitURP*Pass.hlsl")):
         assert "CBUFFER_START" not in path.read_text(), path.name
 
 
-def test_names_shared_with_the_baker_exist_in_the_shaders():
+def constants():
+    """The property-name constants of ShaderPropertyNames: {C# name: "_Property"}."""
     names = (REPO_ROOT / "Runtime" / "Core" / "ShaderPropertyNames.cs").read_text()
-    constants = re.findall(r'const string \w+ = "(_\w+)"', names)
-    # The names only shaders that light with baked normals declare (ShaderPropertyNames.NormalsOnly).
-    normals_only = re.search(r"NormalsOnly\s*=\s*\{([^}]*)\}", names).group(1)
-    normals_only = {dict(re.findall(r'const string (\w+) = "(_\w+)"', names))[c.strip()] for c in normals_only.split(",")}
-    assert normals_only == {"_AnimNormalMap"}
-    constants = [c for c in constants if c not in normals_only]
+    return dict(re.findall(r'const string (\w+) = "(_\w+)"', names))
+
+
+def lit_only_names():
+    """The properties only the lit shaders have: ShaderPropertyNames.LitOnly's constants."""
+    names = (REPO_ROOT / "Runtime" / "Core" / "ShaderPropertyNames.cs").read_text()
+    listed = re.search(r"LitOnly\s*=\s*\{([^}]*)\}", names)
+    assert listed, "ShaderPropertyNames has no LitOnly list"
+    by_name = constants()
+    return [by_name[n.strip()] for n in listed.group(1).split(",") if n.strip()]
+
+
+def test_names_shared_with_the_baker_exist_in_the_shaders():
+    """Every name of ShaderPropertyNames is a property of every shader, but the lit-only ones
+    (ShaderPropertyNames.LitOnly), which every lit shader has and no unlit one."""
+    names = constants()
+    lit_only = set(lit_only_names())
+    assert lit_only >= {"_AnimNormalMap", "_HasAnimNormals", "_BumpMap", "_BumpScale"}
     # The precision keywords are the position encodings' (one table: Runtime/Core/MapEncoding.cs).
     encodings = (REPO_ROOT / "Runtime" / "Core" / "MapEncoding.cs").read_text()
     keywords = re.findall(r'StreamKind\.Position, "\w+", "(_PRECISION_\w+)"', encodings)
-    assert constants and len(keywords) == 4
-    for pipeline, path in SHADER_FILES.items():
+    assert names and len(keywords) == 4
+    for (pipeline, lighting), path in ALL_SHADER_FILES.items():
         declared = {name for name, _ in properties(path.read_text())}
-        assert set(constants) <= declared, pipeline
+        shared = set(names.values()) - lit_only
+        assert shared <= declared, (pipeline, lighting, shared - declared)
+        if lighting == "lit":
+            assert lit_only <= declared, (pipeline, lighting, lit_only - declared)
+        else:
+            assert not lit_only & declared, (pipeline, lighting, lit_only & declared)
         for keyword in keywords:
-            assert keyword in path.read_text(), (pipeline, keyword)
+            assert keyword in path.read_text(), (pipeline, lighting, keyword)
 
 
-@pytest.mark.parametrize("pipeline", sorted(SHADER_FILES))
-def test_custom_editor_is_the_packages_shader_gui(pipeline):
-    editor = re.search(r'CustomEditor\s+"([\w.]+)"', SHADER_FILES[pipeline].read_text()).group(1)
+def test_lit_shaders_read_the_normal_map_with_the_point_sampler_at_full_precision():
+    """_AnimNormalMap is declared like _AnimMap (TEXTURE2D_FLOAT / Texture2D_float) and every fetch
+    of it goes through the point sampler (GPUAnimVertex.hlsl passes sampler_GPUAnim_PointClamp)."""
+    from gpuanim.play import default_precision_maps
+    for source in ("GPUAnimLitURPInput.hlsl", "GPUAnimLitBuiltin.cginc"):
+        text = (SHADERS / source).read_text()
+        assert re.search(r"(TEXTURE2D_FLOAT\(_AnimNormalMap\)|Texture2D_float _AnimNormalMap);", text), source
+        assert default_precision_maps(text) == [], source
+    vertex = re.sub(r"//.*", "", (SHADERS / "GPUAnimVertex.hlsl").read_text())
+    calls = re.findall(r"GPUAnimAnimateNormal\((\w+),\s*(\w+)", vertex)
+    assert calls == [("_AnimNormalMap", "sampler_GPUAnim_PointClamp")]
+
+
+@pytest.mark.parametrize("kind", sorted(ALL_SHADER_FILES), ids="-".join)
+def test_custom_editor_is_the_packages_shader_gui(kind):
+    editor = re.search(r'CustomEditor\s+"([\w.]+)"', ALL_SHADER_FILES[kind].read_text()).group(1)
     namespace, _, name = editor.rpartition(".")
     source = (REPO_ROOT / "Editor" / (name + ".cs")).read_text()
     assert "namespace %s" % namespace in source and "class %s : ShaderGUI" % name in source
@@ -143,3 +191,33 @@ def test_the_stand_ins_decide_instancing_like_unity(tmp_path):
     assert "#define SHADER_TARGET 35" in text and "#define UNITY_INSTANCING_ENABLED" not in text
     blocks = lambda keywords: {u["name"] for u in compiler.reflect(compiler.spirv(shader_pass, "vert", keywords))["ubos"]}
     assert "UnityInstancing_GPUAnimInstance" in blocks(on) and "UnityInstancing_GPUAnimInstance" not in blocks(base)
+
+
+def test_lit_shaders_have_every_pass_of_the_unlit_ones():
+    """Each lit shader has its pipeline's unlit passes (the forward one as the lit forward pass,
+    ForwardAdd besides in the Built-in RP) with the same LightMode tags, render state and, for the
+    passes that do not light, the same keyword groups; every lit pass reads the baked normals' input."""
+    from gpuanim.shaders import DEFAULT_PASSES
+
+    def blocks(text):
+        starts = [m.start() for m in re.finditer(r"\bPass\s*\{", text)]
+        return {re.search(r'Name\s+"([^"]+)"', text[s:e]).group(1): text[s:e]
+                for s, e in zip(starts, starts[1:] + [len(text)])}
+
+    for pipeline in SHADER_FILES:
+        unlit, lit = parse_shader(SHADER_FILES[pipeline]), parse_shader(LIT_SHADER_FILES[pipeline])
+        rename = {DEFAULT_PASSES[(pipeline, "unlit")]: DEFAULT_PASSES[(pipeline, "lit")]}
+        expected = [rename.get(p.name, p.name) for p in unlit.passes]
+        names = [p.name for p in lit.passes]
+        assert [n for n in names if n != "ForwardAdd"] == expected, (pipeline, names)
+        unlit_blocks, lit_blocks = blocks(SHADER_FILES[pipeline].read_text()), blocks(LIT_SHADER_FILES[pipeline].read_text())
+        for shader_pass in unlit.passes:
+            name = rename.get(shader_pass.name, shader_pass.name)
+            state = lambda text: re.findall(r"^\s*(Tags|Blend|ZWrite|ZTest|Cull|ColorMask)\b.*$", text.split("PROGRAM")[0], re.M)
+            assert state(unlit_blocks[shader_pass.name]) == state(lit_blocks[name]), (pipeline, name)
+            lit_pass = lit.pass_named(name)
+            if name == shader_pass.name and name != "URPFallback":
+                assert [(g.pragma, g.options) for g in lit_pass.groups] == [(g.pragma, g.options) for g in shader_pass.groups], name
+            assert lit_pass.target == "3.0"
+        for lit_pass in lit.passes:
+            assert "GPUAnimLit" in lit_pass.program, (pipeline, lit_pass.name)

@@ -1,7 +1,7 @@
 """The package's shaders against Unity's REAL shader libraries (../shared/unity-srp: URP + Core
 7.7.1, 10.10.1, 12.1.0, 13.0.0, 17.2.0 on Vulkan and OpenGL ES 3; ../shared/unity-builtin:
 the Built-in RP's 2019.4.1 CGIncludes on OpenGL core), compiled as Unity prepares a program
-(gpuanim.unitylib): every pass, both stages, the keyword variants of test_shaders.py (all of
+(gpuanim.unitylib): every pass of the unlit and the lit shaders, both stages, the keyword variants of test_shaders.py (all of
 them for URP 7.7.1 and 10.10.1 and the Built-in RP; a covering subset for 12.1.0, 13.0.0 and
 17.2.0), instancing on and off. Then the SRP Batcher rule: one UnityPerMaterial layout in every
 pass and variant of a URP target. Each workaround for glslang (Tools~/shaders/README.md) is
@@ -18,17 +18,19 @@ import pytest
 
 import conftest
 from gpuanim import unitylib
-from gpuanim.shaders import (PIPELINES, Compiler, ShaderError, ShaderPass, block_layout, covering_variants,
+from gpuanim.shaders import (SHADER_KINDS, Compiler, ShaderError, ShaderPass, block_layout, covering_variants,
                              declared_block, parse_shader, variants)
 
 REPO_ROOT = Path(__file__).resolve().parents[3]  # tests -> python -> Tools~ -> repo
 SHARED = REPO_ROOT.parent / "shared"
 
 # Every variant (the sweep of test_shaders.py) for these; a covering subset for the others: each
-# option of each keyword group on its own, instancing off and on, every pass and stage. On two
-# cores the full sweep of a URP target (about 900 variants) takes 30-40 s and the subset 10 s,
-# so the file takes about four minutes; GPUANIM_UNITY_SWEEP=subset runs the subset everywhere
-# (about two minutes) for a quick local check.
+# option of each keyword group on its own, instancing off and on, every pass and stage, of the
+# unlit and the lit shaders. The full sweep of a URP target is about 1960 variants (900 unlit,
+# 1060 lit) and the subset about 330; on two cores shared with another test run (load 5) a full
+# URP target took 150-390 s, a subset 30-47 s and the file 24 minutes (about 4 before the lit
+# shaders, on an idle machine); GPUANIM_UNITY_SWEEP=subset runs the subset everywhere for a
+# quick local check.
 FULL = ["urp-7.7.1/vulkan", "urp-7.7.1/gles3", "urp-10.10.1/vulkan", "urp-10.10.1/gles3", "builtin-2019.4.1/glcore"]
 if os.environ.get("GPUANIM_UNITY_SWEEP") == "subset":
     FULL_SWEEP = set()
@@ -52,6 +54,7 @@ class Sweep:
     """The compiled variants of one target: SPIR-V per job, errors per job, counts and time."""
 
     target: unitylib.LibraryTarget
+    # (shader: "urp", "urp-lit", "builtin", "builtin-lit"; pass; stage; keywords)
     jobs: List[Tuple[str, ShaderPass, str, Tuple[str, ...]]] = field(default_factory=list)
     spirv: Dict[int, bytes] = field(default_factory=dict)
     errors: Dict[int, str] = field(default_factory=dict)
@@ -78,6 +81,11 @@ def compiler(tmp_path_factory):
 SWEEPS: Dict[str, Sweep] = {}
 
 
+def shader_label(pipeline: str, lighting: str) -> str:
+    """How a sweep names a shader: its pipeline, with "-lit" for the lit one."""
+    return pipeline if lighting == "unlit" else pipeline + "-lit"
+
+
 def sweep(compiler: Compiler, name: str) -> Sweep:
     """Compiles (once per session) every pass, stage and variant of the target's shaders."""
     if name in SWEEPS:
@@ -86,20 +94,21 @@ def sweep(compiler: Compiler, name: str) -> Sweep:
     result = Sweep(target)
     started = time.time()
     pick = variants if name in FULL_SWEEP else covering_variants
-    for pipeline in PIPELINES:
+    for pipeline, lighting in SHADER_KINDS:
         if not target.serves(pipeline):
             continue
-        for shader_pass in parse_shader(compiler.package.shader_file(pipeline)).passes:
+        shader = shader_label(pipeline, lighting)
+        for shader_pass in parse_shader(compiler.package.shader_file(pipeline, lighting)).passes:
             for stage in ("vert", "frag"):
                 try:
                     combos = pick(compiler, shader_pass, stage, target)
                 except ShaderError as e:  # the default variant itself does not compile
-                    result.jobs.append((pipeline, shader_pass, stage, tuple(g.options[0] for g in shader_pass.groups)))
+                    result.jobs.append((shader, shader_pass, stage, tuple(g.options[0] for g in shader_pass.groups)))
                     result.errors[len(result.jobs) - 1] = first_error(str(e))
-                    result.lines.append("%s %s %s %s: does not compile" % (name, pipeline, shader_pass.name, stage))
+                    result.lines.append("%s %s %s %s: does not compile" % (name, shader, shader_pass.name, stage))
                     continue
-                result.lines.append("%s %s %s %s: %d variants" % (name, pipeline, shader_pass.name, stage, len(combos)))
-                result.jobs += [(pipeline, shader_pass, stage, c) for c in combos]
+                result.lines.append("%s %s %s %s: %d variants" % (name, shader, shader_pass.name, stage, len(combos)))
+                result.jobs += [(shader, shader_pass, stage, c) for c in combos]
     glsl = GLSL_FOR_API[target.api]
 
     def compile_one(index):
@@ -129,9 +138,11 @@ def test_every_variant_compiles_against_unitys_libraries(compiler, name):
     result = sweep(compiler, name)
     conftest.MEASUREMENTS.extend(result.lines)
     target = result.target
-    shaders = [p for p in PIPELINES if target.serves(p)]
-    passes = {(p, sp.name) for p in shaders for sp in parse_shader(compiler.package.shader_file(p)).passes}
+    shaders = [kind for kind in SHADER_KINDS if target.serves(kind[0])]
+    passes = {(shader_label(*kind), sp.name) for kind in shaders
+              for sp in parse_shader(compiler.package.shader_file(*kind)).passes}
     assert passes and {(j[0], j[1].name) for j in result.jobs} == passes
+    assert {j[0] for j in result.jobs} == {shader_label(*kind) for kind in shaders} and len(shaders) == 2
     if name in FULL_SWEEP:
         assert len(result.jobs) > 100
     distinct = {}
@@ -148,8 +159,9 @@ def test_every_variant_compiles_against_unitys_libraries(compiler, name):
             assert stage == "frag" or kinds == {False, True}, (pipeline, pass_name, stage, kinds)
 
 
-def layouts_of(compiler: Compiler, result: Sweep, block: str = "UnityPerMaterial"):
-    """{layout: [where]} over every compiled job of a sweep. A stage whose SPIR-V dropped the
+def layouts_of(compiler: Compiler, result: Sweep, block: str = "UnityPerMaterial", shader: str = None):
+    """{layout: [where]} over every compiled job of a sweep (of one shader of it: ``shader``, a
+    `shader_label`). A stage whose SPIR-V dropped the
     block (glslang keeps every member of a block the entry point reads and drops a block it
     never reads) is checked by its preprocessed declaration instead, against the declaration of a
     stage that has the block: ("declared", text) keys; ("absent",) where not declared at all."""
@@ -157,6 +169,8 @@ def layouts_of(compiler: Compiler, result: Sweep, block: str = "UnityPerMaterial
     declaration_of = {}
     dropped = []
     for index, spirv in sorted(result.spirv.items()):
+        if shader is not None and result.jobs[index][0] != shader:
+            continue
         layout = block_layout(compiler.reflect(spirv), block)
         if layout is None:
             dropped.append(index)
@@ -185,16 +199,25 @@ def describe_layouts(found) -> str:
 @pytest.mark.parametrize("name", URP)
 def test_unity_per_material_has_one_layout_in_every_pass_and_variant(compiler, name):
     """The SRP Batcher batches a material only if UnityPerMaterial has the same size, members,
-    order and offsets in every pass and variant (instancing on and off, both stages)."""
+    order and offsets in every pass and variant of its shader (instancing on and off, both
+    stages): one layout for the unlit URP shader and one for the lit one, whose members are the
+    unlit ones' in the same order and offsets, then its own."""
     result = sweep(compiler, name)
     assert result.spirv, "%s: nothing compiled (see test_every_variant_compiles_against_unitys_libraries)" % name
-    found = layouts_of(compiler, result)
-    layouts = [k for k in found if k[0] != "absent"]
-    conftest.MEASUREMENTS.append("%s: UnityPerMaterial layouts: %s" % (name, "; ".join(
-        "%s in %d" % (k[1].describe() if k[0] == "layout" else "declared", len(found[k])) for k in layouts)))
-    assert layouts, "%s: no stage declares UnityPerMaterial" % name
-    if len(layouts) != 1:
-        pytest.fail("%s: UnityPerMaterial differs between passes/variants (SRP Batcher):\n%s" % (name, describe_layouts(found)))
+    one = {}
+    for shader in ("urp", "urp-lit"):
+        found = layouts_of(compiler, result, shader=shader)
+        layouts = [k for k in found if k[0] != "absent"]
+        conftest.MEASUREMENTS.append("%s %s: UnityPerMaterial layouts: %s" % (name, shader, "; ".join(
+            "%s in %d" % (k[1].describe() if k[0] == "layout" else "declared", len(found[k])) for k in layouts)))
+        assert layouts, "%s %s: no stage declares UnityPerMaterial" % (name, shader)
+        if len(layouts) != 1:
+            pytest.fail("%s %s: UnityPerMaterial differs between passes/variants (SRP Batcher):\n%s"
+                        % (name, shader, describe_layouts(found)))
+        assert layouts[0][0] == "layout", describe_layouts(found)
+        one[shader] = layouts[0][1]
+    unlit, lit = one["urp"].members, one["urp-lit"].members
+    assert lit[:len(unlit)] == unlit and len(lit) > len(unlit), (unlit, lit)
     if result.errors:
         pytest.fail("%s: %d variants did not compile, so their layout is unchecked" % (name, len(result.errors)))
 
@@ -288,6 +311,21 @@ struct V { float4 pos : SV_POSITION; UNITY_FOG_COORDS(0) };
 V Vert(float4 vertex : POSITION) { V o; o.pos = UnityObjectToClipPos(vertex); UNITY_TRANSFER_FOG(o, o.pos); return o; }
 float4 Frag(V i) : SV_Target { float4 c = 1; UNITY_APPLY_FOG(i.fogCoord, c); return c; }
 """
+# URP's lighting, as the lit shader reads it: the ambient probe (SampleSH) and the main light.
+LIGHTING_PROGRAM = """
+#include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+#include "Packages/com.unity.render-pipelines.core/ShaderLibrary/CommonMaterial.hlsl"
+#include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Lighting.hlsl"
+struct V { float4 positionCS : SV_POSITION; float3 normalWS : NORMAL; };
+V Vert(float4 positionOS : POSITION, float3 normalOS : NORMAL)
+{
+    V output;
+    output.positionCS = TransformObjectToHClip(positionOS.xyz);
+    output.normalWS = TransformObjectToWorldNormal(normalOS);
+    return output;
+}
+float4 Frag(V input) : SV_Target { return float4(SampleSH(normalize(input.normalWS)) * GetMainLight().color, 1); }
+"""
 NEEDED = [
     ("half-templates", "urp-7.7.1/vulkan", "vert", (), URP_PROGRAM, "function already has a body"),
     ("hlslcc-precision-types", "urp-10.10.1/gles3", "vert", (), URP_PROGRAM, ".hlsl:5: 'declaration' : Expected"),  # TEXTURE2D_FLOAT(_Map)
@@ -301,6 +339,10 @@ NEEDED = [
     ("universal-config", "urp-17.2.0/gles3", "vert", (), URP_PROGRAM,
      "Packages/com.unity.render-pipelines.universal-config/Runtime/ShaderConfig.cs.hlsl"),
     ("float1", "builtin-2019.4.1/glcore", "vert", ("FOG_LINEAR",), BUILTIN_PROGRAM, "l-value required"),
+    ("lighting-half-overloads", "urp-10.10.1/gles3", "frag", (), LIGHTING_PROGRAM,
+     "EntityLighting.hlsl:92: 'SampleSH9' : function already has a body"),
+    ("warning-directive", "urp-17.2.0/vulkan", "vert", ("_FORWARD_PLUS",), LIGHTING_PROGRAM,
+     "ForwardPlusKeyword.deprecated.hlsl:13: '#' : invalid directive: warning"),
 ]
 
 
@@ -365,7 +407,8 @@ def test_core_first_check_names_what_comes_before_core(compiler, tmp_path):
     assert "#define GPUANIM_ONLY_OURS 1" in compiler.source(synthetic_pass(own), ("",), "vert", target)
     names = compiler.libraries.names(target)
     assert "_SURFACE_TYPE_TRANSPARENT" in names and "GPUANIM_ONLY_OURS" not in names
-    for shader_pass in parse_shader(compiler.package.shader_file("urp")).passes:
+    for shader_pass in (parse_shader(compiler.package.shader_file("urp")).passes
+                        + parse_shader(compiler.package.shader_file("urp", "lit")).passes):
         problem = unitylib.core_first_problem(shader_pass.program, compiler.package.name, compiler.package.root, names)
         assert problem is None, (shader_pass.name, problem)
 
@@ -380,3 +423,31 @@ def test_byte_order_marks_are_stripped_in_a_copy_and_unitys_files_stay(compiler)
         copy = root / path.relative_to(compiler.libraries.source_root(target))
         assert not copy.is_symlink() and copy.read_bytes() == path.read_bytes()[3:]
     assert compiler.libraries.include_root(unitylib.library_target("urp-7.7.1/vulkan")) == SHARED / "unity-srp" / "7.7.1"
+
+
+def test_lit_forward_pass_declares_urps_own_lighting_keywords():
+    """Every engine keyword of the URP lit shader's forward pass is one URP's own SimpleLit.shader
+    declares (in some version of 7.7.1 to 17.2.0) or its ShaderLibrary tests, so a misspelt
+    keyword, which URP would never enable, cannot pass; and the pass declares every light and
+    shadow keyword that SimpleLit's forward pass declares in all of those versions."""
+    import re
+    root = SHARED / "unity-srp"
+    simple_lit, library = set(), set()
+    common = None
+    for version in unitylib.URP_UNITY_VERSIONS:
+        urp = root / version / "Packages" / "com.unity.render-pipelines.universal"
+        text = (urp / "Shaders" / "SimpleLit.shader").read_text(encoding="utf-8-sig")
+        forward = text[:text.index('"ShadowCaster"')]
+        declared = set(re.findall(r"^\s*#pragma multi_compile\w*\s+(.*)$", forward, re.M))
+        words = {w for line in declared for w in line.split() if w.startswith("_") and w != "_"}
+        simple_lit |= words
+        common = words if common is None else common & words
+        for path in (urp / "ShaderLibrary").rglob("*.hlsl"):
+            library |= set(re.findall(r"defined\((\w+)\)", path.read_text(encoding="utf-8-sig", errors="replace")))
+    forward = parse_shader(REPO_ROOT / "Shaders" / "GPUAnimLitURP.shader").pass_named("ForwardLit")
+    ours = {o for g in forward.groups if g.pragma == "multi_compile" for o in g.options if o}
+    assert {"_MAIN_LIGHT_SHADOWS", "_ADDITIONAL_LIGHTS", "_SCREEN_SPACE_OCCLUSION", "_CLUSTER_LIGHT_LOOP"} <= ours
+    unknown = sorted(k for k in ours if k not in simple_lit and k not in library)
+    assert unknown == [], unknown
+    lighting = {k for k in common if re.match(r"_(MAIN_LIGHT|ADDITIONAL_LIGHT|SHADOWS_SOFT$)", k)}
+    assert lighting and lighting <= ours, sorted(lighting - ours)

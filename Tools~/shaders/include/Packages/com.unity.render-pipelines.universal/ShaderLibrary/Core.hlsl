@@ -7,6 +7,8 @@
 
 float4 _Time;
 float4x4 unity_ObjectToWorld;
+float4x4 unity_WorldToObject;
+float4 unity_WorldTransformParams; // w: -1 for an odd negative scale, else 1
 float4x4 unity_MatrixVP;
 float3 _WorldSpaceCameraPos;
 float4x4 _NonJitteredViewProjMatrix;
@@ -40,6 +42,60 @@ float4 TransformWorldToHClip(float3 positionWS)
 float4 TransformObjectToHClip(float3 positionOS)
 {
     return mul(UNITY_MATRIX_VP, mul(UNITY_MATRIX_M, float4(positionOS, 1.0)));
+}
+
+// The lit shaders' transforms and helpers (Core's SpaceTransforms.hlsl, Common.hlsl, Packing.hlsl
+// and URP's ShaderVariablesFunctions.hlsl names).
+float3 SafeNormalize(float3 v)
+{
+    return v * rsqrt(max(dot(v, v), 1.175494351e-38));
+}
+
+float3 TransformObjectToWorldDir(float3 dirOS)
+{
+    return SafeNormalize(mul((float3x3)unity_ObjectToWorld, dirOS));
+}
+
+// The inverse transpose of the object's matrix, as Core's (normalOS times the world-to-object matrix).
+float3 TransformObjectToWorldNormal(float3 normalOS)
+{
+    return SafeNormalize(mul(normalOS, (float3x3)unity_WorldToObject));
+}
+
+float GetOddNegativeScale()
+{
+    return unity_WorldTransformParams.w >= 0.0 ? 1.0 : -1.0;
+}
+
+float3 GetCameraPositionWS()
+{
+    return _WorldSpaceCameraPos;
+}
+
+struct VertexPositionInputs
+{
+    float3 positionWS;
+    float3 positionVS;
+    float4 positionCS;
+    float4 positionNDC;
+};
+
+VertexPositionInputs GetVertexPositionInputs(float3 positionOS)
+{
+    VertexPositionInputs input;
+    input.positionWS = TransformObjectToWorld(positionOS);
+    input.positionVS = input.positionWS;
+    input.positionCS = TransformWorldToHClip(input.positionWS);
+    input.positionNDC = input.positionCS * 0.5;
+    return input;
+}
+
+// A tangent-space normal from a normal map texel (plain RGB), its xy scaled.
+float3 UnpackNormalScale(float4 packedNormal, float scale)
+{
+    float3 normal = packedNormal.xyz * 2.0 - 1.0;
+    normal.xy *= scale;
+    return normalize(normal);
 }
 
 // Normal packing (Core's Packing.hlsl names; written here from the octahedral mappings they

@@ -1,0 +1,82 @@
+// GPU Anim Baker: material inputs of GPUAnimBaker/URP/Lit, the same in every pass: those of
+// GPUAnimBaker/URP/Unlit and the baked normals (_AnimNormalMap, _HasAnimNormals) and the normal
+// map (_BumpMap, _BumpScale).
+
+#ifndef GPUANIMBAKER_LIT_URP_INPUT_HLSL
+#define GPUANIMBAKER_LIT_URP_INPUT_HLSL
+
+#include "Packages/com.unity.render-pipelines.universal/ShaderLibrary/Core.hlsl"
+
+// The maps at full precision (TEXTURE2D_FLOAT; a plain texture samples at half precision on
+// mobile), passed to the decode with the same declaration.
+#define GPUANIM_MAP_PARAM(name) TEXTURE2D_FLOAT(name)
+#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimKeywords.hlsl"
+
+// One layout in every pass and every variant, instanced or not: the SRP Batcher requires it.
+// Instanced variants read the per-instance six from the instancing buffer below and leave these
+// copies unread.
+CBUFFER_START(UnityPerMaterial)
+    float4 _MainTex_ST;
+    float4 _Color;
+    float4 _AnimMap_TexelSize;
+    float4 _SamplerParams;
+    float4 _SamplerScale;
+    float4 _OffsetStep;
+    float4 _AnimClip;
+    float4 _AnimTime;
+    float4 _AnimFade;
+    float4 _AnimClipFrom;
+    float4 _AnimTimeFrom;
+    float _AnimLength;
+    float _HardwareBlend;
+    float _CopyCount;
+    float _FadeStep;
+    float _AnimStep;
+    float _HasAnimNormals;
+    float _BumpScale;
+CBUFFER_END
+
+// Per instance (GPUAnimPlayer writes them per renderer): Unity's array-of-structs instancing
+// buffer, whose members do not clash with the UnityPerMaterial names above.
+#ifdef UNITY_INSTANCING_ENABLED
+UNITY_INSTANCING_BUFFER_START(GPUAnimInstance)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClip)
+    UNITY_DEFINE_INSTANCED_PROP(float, _AnimLength)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTime)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimFade)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClipFrom)
+    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTimeFrom)
+UNITY_INSTANCING_BUFFER_END(GPUAnimInstance)
+#define GPUANIM_INSTANCE(name) UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, name)
+#else
+#define GPUANIM_INSTANCE(name) name
+#endif
+
+sampler2D _MainTex;
+sampler2D _BumpMap;
+TEXTURE2D_FLOAT(_AnimMap);
+SAMPLER(sampler_AnimMap);
+TEXTURE2D_FLOAT(_AnimMapLow);
+// The normals (oct24): point-sampled at the positions' texel address (packed codes do not
+// interpolate), at full precision like the positions.
+TEXTURE2D_FLOAT(_AnimNormalMap);
+// An inline sampler state (Unity reads "point" and "clamp" from its name) for exact fetches.
+SAMPLER(sampler_GPUAnim_PointClamp);
+
+struct GPUAnimAttributes
+{
+    float2 uv : TEXCOORD0;
+    float2 uv3 : TEXCOORD2; // x: vertex id, y: afterimage copy index
+#if defined(_NORMALMAP)
+    // The mesh's own normal and tangent (bake with Keep channels: normals, tangents): the pose
+    // the normal map's tangent frame is turned from.
+    float3 normalOS : NORMAL;
+    float4 tangentOS : TANGENT;
+#endif
+    UNITY_VERTEX_INPUT_INSTANCE_ID
+};
+
+#define GPUANIM_NORMALS 1
+#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimVertex.hlsl"
+
+#endif // GPUANIMBAKER_LIT_URP_INPUT_HLSL
