@@ -5,7 +5,7 @@ namespace GPUAnimBaker
     /// frame with the baked normal, so a normal map needs baked normals (a lit bake) and a mesh that keeps its
     /// normals and tangents (<see cref="MeshChannels"/>).
     /// </summary>
-    public static class NormalMapRule
+    internal static class NormalMapRule
     {
         /// <summary>The mesh channels a normal map reads.</summary>
         public const MeshChannels Needs = MeshChannels.Normals | MeshChannels.Tangents;

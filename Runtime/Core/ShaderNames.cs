@@ -1,7 +1,7 @@
 namespace GPUAnimBaker
 {
     /// <summary>How a package shader lights the animation (the material panel's Lighting choice).</summary>
-    public enum ShaderLighting
+    internal enum ShaderLighting
     {
         /// <summary>GPUAnimBaker/Unlit, GPUAnimBaker/URP/Unlit: colour only; the bake needs no normals.</summary>
         Unlit,
