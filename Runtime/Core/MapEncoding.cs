@@ -28,7 +28,10 @@ namespace GPUAnimBaker
         /// <summary>The suffix of map names, for example <c>RGB24Axis</c>.</summary>
         public readonly string FileToken;
 
-        /// <summary>The material keyword that selects its shader decode.</summary>
+        /// <summary>
+        /// The material keyword that selects its shader decode, or null for the only encoding of its stream,
+        /// which the shaders decode without one (oct24: the lit shaders read <c>_HasAnimNormals</c>).
+        /// </summary>
         public readonly string Keyword;
 
         /// <summary>Unity's texture format of its textures.</summary>
@@ -84,7 +87,7 @@ namespace GPUAnimBaker
             // in 1/256 of the next row), so half maps are point-sampled and blended in the shader.
             new MapEncoding("half", StreamKind.Position, "RGBAHalf", "_PRECISION_HALF", TextureFormatName.RGBAHalf, new[] { "" }, 0, false),
             // The packed 12-bit codes do not interpolate (NormalOct24).
-            new MapEncoding("oct24", StreamKind.Normal, "Oct24", "_NORMALS_OCT24", TextureFormatName.RGB24, new[] { "" }, 4095, false),
+            new MapEncoding("oct24", StreamKind.Normal, "Oct24", null, TextureFormatName.RGB24, new[] { "" }, 4095, false),
         };
 
         /// <summary>The encoding of a position precision mode.</summary>

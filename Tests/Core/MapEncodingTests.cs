@@ -23,7 +23,10 @@ namespace GPUAnimBaker.Tests
         public void NamesTokensAndKeywordsAreUnique()
         {
             foreach (var field in new Func<MapEncoding, string>[] { e => e.Name, e => e.FileToken, e => e.Keyword })
-                CollectionAssert.AllItemsAreUnique(MapEncoding.All.Select(field).ToArray());
+                CollectionAssert.AllItemsAreUnique(MapEncoding.All.Select(field).Where(v => v != null).ToArray());
+            // Every position precision has its keyword; a stream's only encoding needs none.
+            foreach (var e in MapEncoding.All)
+                Assert.AreEqual(MapEncoding.For(e.Stream).Length > 1, e.Keyword != null, e.Name);
             foreach (var e in MapEncoding.All) Assert.AreSame(e, MapEncoding.Named(e.Name));
             Assert.IsNull(MapEncoding.Named("rgb48"));
         }

@@ -15,7 +15,7 @@ the normal stream, None without one.
 import json
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath, PureWindowsPath
-from typing import Any, Dict, List, Optional, Tuple, Union
+from typing import Any, Dict, List, NamedTuple, Optional, Tuple, Union
 
 from ._fields import Fields
 from .errors import BundleError
@@ -24,17 +24,37 @@ FORMAT = "gpuanim-bundle"
 # Version 1: top-level "precision", a map set's position texture in the map set itself.
 # Version 2: "streams" (position first, then normal) and "maps[].textures", one per stream.
 FORMAT_VERSIONS = (1, 2)
-PRECISIONS = ("rgb24", "rgb24-axis", "rgb24x2", "half")
-NORMAL_ENCODINGS = ("oct24",)
+class Encoding(NamedTuple):
+    """One way of storing a stream (bundle-format.md): its stream, the token of its texture names,
+    the shader keyword that decodes it, its texture format and the files of one map set."""
+
+    stream: str
+    token: str
+    keyword: Optional[str]
+    texture_format: str
+    files: int
+    filterable: bool  # hardware bilinear between two frame rows decodes it
+
+
+# Every encoding the checker knows, positions (the precisions) first, in the baker's order. The
+# checker's own table, kept apart from the C# one (Runtime/Core/MapEncoding.cs) on purpose: it is
+# the oracle, and a test compares the two.
+ENCODINGS = {
+    "rgb24": Encoding("position", "RGB24", "_PRECISION_RGB24", "RGB24", 1, True),
+    "rgb24-axis": Encoding("position", "RGB24Axis", "_PRECISION_RGB24_AXIS", "RGB24", 1, True),
+    "rgb24x2": Encoding("position", "RGB24x2", "_PRECISION_RGB24X2", "RGB24", 2, False),
+    "half": Encoding("position", "RGBAHalf", "_PRECISION_HALF", "RGBAHalf", 1, False),
+    "oct24": Encoding("normal", "Oct24", None, "RGB24", 1, False),
+}
+PRECISIONS = tuple(name for name, e in ENCODINGS.items() if e.stream == "position")
+NORMAL_ENCODINGS = tuple(name for name, e in ENCODINGS.items() if e.stream == "normal")
 LAYOUTS = ("per-clip", "atlas")
 # The streams a version 2 manifest may list, each with the encodings it knows.
 STREAM_ENCODINGS = {"position": PRECISIONS, "normal": NORMAL_ENCODINGS}
 SEMANTICS = tuple(STREAM_ENCODINGS)
-# Texture format and file count each precision stores its map set in.
-MAP_KIND = {"rgb24": ("RGB24", 1), "rgb24-axis": ("RGB24", 1),
-            "rgb24x2": ("RGB24", 2), "half": ("RGBAHalf", 1)}
-# ... and each encoding of any stream stores its texture in.
-TEXTURE_KIND = dict(MAP_KIND, oct24=("RGB24", 1))
+# Texture format and file count each encoding stores one map set's texture in.
+TEXTURE_KIND = {name: (e.texture_format, e.files) for name, e in ENCODINGS.items()}
+MAP_KIND = {name: TEXTURE_KIND[name] for name in PRECISIONS}
 MAX_MAP_SIZE = 16384  # Unity's texture size limit; the baker refuses bigger
 
 

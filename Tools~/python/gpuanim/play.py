@@ -33,7 +33,7 @@ from typing import Dict, Optional, Sequence
 
 import numpy as np
 
-from .manifest import load_manifest
+from .manifest import ENCODINGS, PRECISIONS, load_manifest
 from .maps import load_maps, load_normal_maps
 from .shaders import (DEFAULT_PASSES, LIGHTINGS, PIPELINES, Compiler, ShaderError, UnknownName, find_package,
                       parse_shader)
@@ -45,8 +45,7 @@ DISPLAY_KEYWORDS = {
     "motion-blur": "_DISPLAY_MOTION_BLUR", "trail-drift": "_DISPLAY_TRAIL_DRIFT",
     "trail-skip-drift": "_DISPLAY_TRAIL_SKIP_DRIFT",
 }
-PRECISION_KEYWORDS = {"rgb24": "_PRECISION_RGB24", "rgb24-axis": "_PRECISION_RGB24_AXIS",
-                      "rgb24x2": "_PRECISION_RGB24X2", "half": "_PRECISION_HALF"}
+PRECISION_KEYWORDS = {name: ENCODINGS[name].keyword for name in PRECISIONS}
 # Most afterimage copies a baked mesh holds: IndexFormatRule.MaxCopies in Runtime/Core (the
 # bake refuses more), so the shader never sees more either.
 MAX_COPIES = 32
@@ -413,7 +412,7 @@ class Player:
         says point; the normal map always point-sampled (packed oct24 codes do not interpolate)."""
         import moderngl
         m = self.manifest
-        filter_linear = self.clip.rows_per_frame == 1 and m.precision in ("rgb24", "rgb24-axis")
+        filter_linear = self.clip.rows_per_frame == 1 and ENCODINGS[m.precision].filterable
         names = ("_AnimNormalMap", "_AnimMapLow", "_AnimMap", "_MainTex", "_BumpMap")
         unit = 0
         for name in linked.program:

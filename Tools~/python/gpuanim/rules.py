@@ -15,7 +15,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .findings import FAIL, NOTE, Finding
-from .manifest import Clip, Manifest
+from .manifest import ENCODINGS, NORMAL_ENCODINGS, PRECISIONS, Clip, Manifest
 from .maps import png_chunks
 from .reference import frame_file_name
 from .tolerances import BOUNDS_RELATIVE
@@ -35,11 +35,10 @@ RULES: Dict[str, str] = {
 
 OFFLINE_TOOL = "gpuanim-bake"  # source.tool of the offline command; anything else: Unity-made
 COLOUR_CHUNKS = ("gAMA", "sRGB", "cHRM", "iCCP")
-MODE_TOKENS = {"rgb24": "RGB24", "rgb24-axis": "RGB24Axis", "rgb24x2": "RGB24x2",
-               "half": "RGBAHalf"}
+MODE_TOKENS = {name: ENCODINGS[name].token for name in PRECISIONS}
 # A normal texture is named as its set's position texture, with NormalMap_<token> for
 # AnimMap_<mode> (bundle-format.md, "File names").
-NORMAL_TOKENS = {"oct24": "Oct24"}
+NORMAL_TOKENS = {name: ENCODINGS[name].token for name in NORMAL_ENCODINGS}
 # The spec's far-vertex rule: a coordinate more than this many sizes from its
 # axis's middle is far (bundle-format.md, "Far vertices"; FarVertices.Limit in C#).
 FAR_SIZES = 100.0
