@@ -171,15 +171,20 @@ namespace GPUAnimBaker.Editor
             return null;
         }
 
-        /// <summary>BakeMesh's skinned normals, in root space, from <paramref name="at"/> (the renderer's first vertex) on.</summary>
+        /// <summary>
+        /// BakeMesh's skinned normals, in root space, from <paramref name="at"/> (the renderer's first vertex) on:
+        /// turned by the inverse transpose of the positions' matrix, so they stay perpendicular to the surface
+        /// under a non-uniform scale on the way to the root.
+        /// </summary>
         static void AppendNormals(Mesh mesh, Matrix4x4 matrix, float[] normals, int at, string renderer)
         {
             var source = mesh.normals;
             if (source.Length != mesh.vertexCount)
                 throw new BakeException(renderer, "the mesh has no normals to bake; set the model's Normals import setting to Import or Calculate, or bake without normals");
+            var normalMatrix = matrix.inverse.transpose;
             foreach (var normal in source)
             {
-                var n = matrix.MultiplyVector(normal).normalized;
+                var n = normalMatrix.MultiplyVector(normal).normalized;
                 normals[at++] = n.x;
                 normals[at++] = n.y;
                 normals[at++] = n.z;
