@@ -21,6 +21,17 @@ namespace GPUAnimBaker
         /// </summary>
         public readonly List<float[]> Normals = new List<float[]>();
 
+        /// <summary>The frames of <paramref name="stream"/>: <see cref="Positions"/> or <see cref="Normals"/>.</summary>
+        internal List<float[]> Frames(StreamKind stream)
+        {
+            switch (stream)
+            {
+                case StreamKind.Position: return Positions;
+                case StreamKind.Normal: return Normals;
+                default: throw new System.ArgumentOutOfRangeException(nameof(stream), stream, "no frames for this stream");
+            }
+        }
+
         /// <summary>Optional: what each frame came from (a file, an asset), used in error messages.</summary>
         public readonly List<string> FrameSources = new List<string>();
 

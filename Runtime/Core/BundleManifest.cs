@@ -84,7 +84,7 @@ namespace GPUAnimBaker
         }
 
         /// <summary>A stream's <c>semantic</c> in the manifest.</summary>
-        public static string StreamName(StreamKind stream) => stream == StreamKind.Normal ? "normal" : "position";
+        public static string StreamName(StreamKind stream) => MapStream.Of(stream).Semantic;
 
         /// <summary>
         /// The file lists of a manifest's map entry: version 1's <c>files</c>, or each of version 2's

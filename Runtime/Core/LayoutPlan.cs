@@ -147,6 +147,9 @@ namespace GPUAnimBaker
                 RowsPerFrame = rowsPerFrame,
                 Normals = normals
             };
+            // The streams stored besides positions, in texture order: another stream is one more entry.
+            var streams = new List<MapEncoding>();
+            if (normals != null) streams.Add(normals);
 
             var maps = new List<MapSetPlan>();
             var clips = new ClipPlacement[clipNames.Count];
@@ -167,13 +170,13 @@ namespace GPUAnimBaker
                     if (atlas == null || atlas.Height + rows > maxHeight)
                     {
                         var part = maps.Count == 0 ? null : (maps.Count + 1).ToString(System.Globalization.CultureInfo.InvariantCulture);
-                        maps.Add(atlas = NewMap(modelName, null, precision, normals, width, part));
+                        maps.Add(atlas = NewMap(modelName, null, precision, streams, width, part));
                     }
                     map = atlas;
                 }
                 else
                 {
-                    map = NewMap(modelName, clipNames[i], precision, normals, width, null);
+                    map = NewMap(modelName, clipNames[i], precision, streams, width, null);
                     maps.Add(map);
                 }
                 clips[i] = new ClipPlacement(maps.IndexOf(map), map.Height, clipFrames[i], rowsPerFrame);
@@ -185,12 +188,19 @@ namespace GPUAnimBaker
             return plan;
         }
 
-        static MapSetPlan NewMap(string model, string clip, Precision precision, MapEncoding normals, int width, string atlasPart)
+        /// <summary>A map set: the positions' texture, then one texture per encoding of <paramref name="streams"/>.</summary>
+        static MapSetPlan NewMap(string model, string clip, Precision precision, List<MapEncoding> streams, int width, string atlasPart)
         {
-            var textures = new List<MapTexturePlan> { NewTexture(model, clip, MapEncoding.Of(precision), atlasPart, 0) };
-            if (normals != null) textures.Add(NewTexture(model, clip, normals, atlasPart, textures[0].Files.Length));
+            var encodings = new List<MapEncoding> { MapEncoding.Of(precision) };
+            encodings.AddRange(streams);
+            var textures = new List<MapTexturePlan>();
             var files = new List<string>();
-            foreach (var texture in textures) files.AddRange(texture.Files);
+            foreach (var encoding in encodings)
+            {
+                var texture = NewTexture(model, clip, encoding, atlasPart, files.Count);
+                textures.Add(texture);
+                files.AddRange(texture.Files);
+            }
             return new MapSetPlan { Name = textures[0].Name, Width = width, Textures = textures.ToArray(), Files = files.ToArray() };
         }
 

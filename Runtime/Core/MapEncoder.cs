@@ -53,15 +53,23 @@ namespace GPUAnimBaker
                     for (var f = 0; f < texture.Files.Length; f++)
                         maps[m][texture.FirstFile + f] = new byte[map.Width * map.Height * texture.Encoding.StoredBytesPerTexel];
             }
+            // Every texture of the clip's map set, positions first: the positions' encoder needs the bounds and the
+            // precision, every other stream encodes through its MapStream entry.
             for (var c = 0; c < input.Clips.Count; c++)
             {
                 var placement = plan.Clips[c];
                 var clip = input.Clips[c];
-                var normals = plan.Normals != null ? plan.Maps[placement.Map].Texture(StreamKind.Normal) : null;
-                for (var f = 0; f < clip.Positions.Count; f++)
+                var files = maps[placement.Map];
+                foreach (var texture in plan.Maps[placement.Map].Textures)
                 {
-                    encoder.EncodeFrame(clip.Positions[f], f, placement, plan.Width, maps[placement.Map]);
-                    if (normals != null) NormalEncoder.EncodeFrame(clip.Normals[f], f, placement, plan.Width, maps[placement.Map][normals.FirstFile]);
+                    var values = clip.Frames(texture.Stream);
+                    if (texture.Stream == StreamKind.Position)
+                    {
+                        for (var f = 0; f < values.Count; f++) encoder.EncodeFrame(values[f], f, placement, plan.Width, files);
+                        continue;
+                    }
+                    var encode = MapStream.Of(texture.Stream).EncodeFrame;
+                    for (var f = 0; f < values.Count; f++) encode(values[f], f, placement, plan.Width, files, texture.FirstFile);
                 }
             }
             return new BakeResult { Plan = plan, SamplerParams = samplerParams, Bounds = bounds, Maps = maps };

@@ -12,6 +12,56 @@ namespace GPUAnimBaker
     }
 
     /// <summary>
+    /// Writes one frame of a stream into a map set's file buffers: <paramref name="values"/> holds vertexCount
+    /// values of 3 floats each, written for <paramref name="frame"/> at <paramref name="placement"/>'s rows into
+    /// the stream's texture, whose files start at <paramref name="firstFile"/> of <paramref name="files"/>
+    /// (<paramref name="width"/> texels wide).
+    /// </summary>
+    internal delegate void StreamFrameEncoder(float[] values, int frame, ClipPlacement placement, int width, byte[][] files, int firstFile);
+
+    /// <summary>
+    /// Everything about one stream, in one place: its semantic name in manifests, the shader property of its
+    /// (first) texture, and the encoder that writes one frame of it. A new stream is one more
+    /// <see cref="StreamKind"/> value and one more entry in <see cref="All"/> (plus its encodings below).
+    /// </summary>
+    internal sealed class MapStream
+    {
+        /// <summary>The stream.</summary>
+        public readonly StreamKind Kind;
+
+        /// <summary>Its <c>semantic</c> in manifests (<c>streams[]</c>) and <c>stream</c> of <c>maps[].textures[]</c>.</summary>
+        public readonly string Semantic;
+
+        /// <summary>The material property of its texture (of the first, for a stream of several textures).</summary>
+        public readonly string ShaderProperty;
+
+        /// <summary>
+        /// Writes one frame of it; null for positions, whose encode depends on the bake's bounds and precision
+        /// (<see cref="PositionEncoder"/>, which <see cref="MapEncoder"/> calls itself).
+        /// </summary>
+        public readonly StreamFrameEncoder EncodeFrame;
+
+        MapStream(StreamKind kind, string semantic, string shaderProperty, StreamFrameEncoder encodeFrame)
+        {
+            Kind = kind;
+            Semantic = semantic;
+            ShaderProperty = shaderProperty;
+            EncodeFrame = encodeFrame;
+        }
+
+        /// <summary>Every stream, in <see cref="StreamKind"/> order.</summary>
+        public static readonly MapStream[] All =
+        {
+            new MapStream(StreamKind.Position, "position", ShaderPropertyNames.AnimMap, null),
+            new MapStream(StreamKind.Normal, "normal", ShaderPropertyNames.AnimNormalMap,
+                (values, frame, placement, width, files, firstFile) => NormalEncoder.EncodeFrame(values, frame, placement, width, files[firstFile])),
+        };
+
+        /// <summary>The description of <paramref name="stream"/>.</summary>
+        public static MapStream Of(StreamKind stream) => All[(int)stream];
+    }
+
+    /// <summary>
     /// Everything about one way of storing an attribute in map textures, in one place: the names it has
     /// in job files, manifests, map names and shaders, its texture format and files, its bytes and its
     /// filtering. The position encodings are the <see cref="Precision"/> modes; a new encoding is one

@@ -20,6 +20,31 @@ namespace GPUAnimBaker.Tests
         }
 
         [Test]
+        public void EveryStreamHasItsDescriptionInOrder()
+        {
+            var kinds = (StreamKind[])Enum.GetValues(typeof(StreamKind));
+            Assert.AreEqual(kinds.Length, MapStream.All.Length);
+            foreach (var kind in kinds)
+            {
+                Assert.AreEqual(kind, MapStream.Of(kind).Kind);
+                Assert.AreEqual(MapStream.Of(kind).Semantic, BundleManifest.StreamName(kind));
+                Assert.IsNotEmpty(MapEncoding.For(kind), kind.ToString());
+                // Positions encode through PositionEncoder (bounds, precision); every other stream through its entry.
+                Assert.AreEqual(kind != StreamKind.Position, MapStream.Of(kind).EncodeFrame != null, kind.ToString());
+            }
+            CollectionAssert.AllItemsAreUnique(MapStream.All.Select(s => s.Semantic).ToArray());
+            CollectionAssert.AllItemsAreUnique(MapStream.All.Select(s => s.ShaderProperty).ToArray());
+            Assert.AreEqual("position", MapStream.Of(StreamKind.Position).Semantic);
+            Assert.AreEqual("normal", MapStream.Of(StreamKind.Normal).Semantic);
+            Assert.AreEqual(ShaderPropertyNames.AnimMap, MapStream.Of(StreamKind.Position).ShaderProperty);
+            Assert.AreEqual(ShaderPropertyNames.AnimNormalMap, MapStream.Of(StreamKind.Normal).ShaderProperty);
+
+            var clip = new ClipFrames();
+            Assert.AreSame(clip.Positions, clip.Frames(StreamKind.Position));
+            Assert.AreSame(clip.Normals, clip.Frames(StreamKind.Normal));
+        }
+
+        [Test]
         public void NamesTokensAndKeywordsAreUnique()
         {
             foreach (var field in new Func<MapEncoding, string>[] { e => e.Name, e => e.FileToken, e => e.Keyword })
