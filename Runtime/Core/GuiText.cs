@@ -123,7 +123,7 @@ namespace GPUAnimBaker
             { "bake.copies", new[] { "Afterimage copies", "残影副本数" } },
             { "bake.copies.tip", new[] { "Copies of the mesh: 1 is the live pose alone, more make an afterimage trail.",
                 "网格的副本数：1 只有当前姿态，更多副本组成残影。" } },
-            { "bake.maxOffsetStep", new[] { "Trail offset", "残影位移" } },
+            { "bake.maxOffsetStep", new[] { "Max offset step", "最大位移步幅" } },
             { "bake.maxOffsetStep.tip", new[] { "For the bounds only: the largest _OffsetStep the material will use, sign included (copy k grows the bounds by k times it).",
                 "只用于计算包围盒：材质会用到的最大 _OffsetStep，连同正负号（副本 k 会让包围盒扩大 k 倍）。" } },
             { "bake.allow32BitIndices", new[] { "Allow 32-bit indices", "允许 32 位索引" } },
