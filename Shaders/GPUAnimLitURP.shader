@@ -94,7 +94,7 @@ Shader "GPUAnimBaker/URP/Lit"
             #pragma target 3.0
             #pragma prefer_hlslcc gles
             #pragma exclude_renderers gles
-            #pragma vertex GPUAnimLitShadowVert
+            #pragma vertex GPUAnimShadowVert
             #pragma fragment GPUAnimShadowFrag
             #pragma multi_compile_instancing
             #pragma multi_compile _ _CASTING_PUNCTUAL_LIGHT_SHADOW
@@ -103,7 +103,7 @@ Shader "GPUAnimBaker/URP/Lit"
             #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPInput.hlsl"
-            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPShadowPass.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthPass.hlsl"
             ENDHLSL
         }
 
@@ -127,7 +127,7 @@ Shader "GPUAnimBaker/URP/Lit"
             #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPInput.hlsl"
-            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPShadowPass.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthPass.hlsl"
             ENDHLSL
         }
 
@@ -144,8 +144,8 @@ Shader "GPUAnimBaker/URP/Lit"
             #pragma target 3.0
             #pragma prefer_hlslcc gles
             #pragma exclude_renderers gles
-            #pragma vertex GPUAnimLitDepthNormalsVert
-            #pragma fragment GPUAnimLitDepthNormalsFrag
+            #pragma vertex GPUAnimDepthNormalsVert
+            #pragma fragment GPUAnimDepthNormalsFrag
             #pragma multi_compile_instancing
             #pragma multi_compile_local _ _BLEND_SOLID
             #define GPUANIM_DEPTH_NORMALS_BEFORE_URP12 1
@@ -153,7 +153,7 @@ Shader "GPUAnimBaker/URP/Lit"
             #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPInput.hlsl"
-            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPDepthNormalsPass.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthNormalsPass.hlsl"
             ENDHLSL
         }
 
@@ -168,8 +168,8 @@ Shader "GPUAnimBaker/URP/Lit"
             #pragma target 3.0
             #pragma prefer_hlslcc gles
             #pragma exclude_renderers gles
-            #pragma vertex GPUAnimLitDepthNormalsVert
-            #pragma fragment GPUAnimLitDepthNormalsFrag
+            #pragma vertex GPUAnimDepthNormalsVert
+            #pragma fragment GPUAnimDepthNormalsFrag
             #pragma multi_compile_instancing
             #pragma multi_compile_local _ _BLEND_SOLID
             #pragma multi_compile _ _GBUFFER_NORMALS_OCT
@@ -177,7 +177,7 @@ Shader "GPUAnimBaker/URP/Lit"
             #pragma multi_compile_local _DISPLAY_NORMAL _DISPLAY_TRAIL _DISPLAY_TRAIL_SKIP _DISPLAY_MOTION_BLUR _DISPLAY_TRAIL_DRIFT _DISPLAY_TRAIL_SKIP_DRIFT
             #pragma shader_feature_local _PRECISION_RGB24 _PRECISION_RGB24_AXIS _PRECISION_RGB24X2 _PRECISION_HALF
             #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPInput.hlsl"
-            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimLitURPDepthNormalsPass.hlsl"
+            #include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimUnlitURPDepthNormalsPass.hlsl"
             ENDHLSL
         }
 

@@ -1,7 +1,7 @@
 // GPU Anim Baker: DepthNormals (URP 10 and 11) and DepthNormalsOnly (URP 12+) passes of
-// GPUAnimBaker/URP/Unlit: the animated pose in the depth-normals prepass, so SSAO, decals and
-// depth priming see it. The baked mesh keeps no normals, so the normal is the triangle's own,
-// from screen derivatives of its world position, turned towards the camera.
+// GPUAnimBaker/URP/Unlit and GPUAnimBaker/URP/Lit: the animated pose in the depth-normals
+// prepass, so SSAO, decals and depth priming see it. The lit shader (GPUANIM_NORMALS) writes the
+// animated normals; otherwise the normal is the triangle's own (GPUAnimFlatNormalWS).
 
 #ifndef GPUANIMBAKER_UNLIT_URP_DEPTH_NORMALS_PASS_HLSL
 #define GPUANIMBAKER_UNLIT_URP_DEPTH_NORMALS_PASS_HLSL
@@ -11,6 +11,9 @@ struct GPUAnimDepthNormalsVaryings
     float4 positionCS : SV_POSITION;
     float3 positionWS : TEXCOORD0;
     float alpha : TEXCOORD1;
+#if defined(GPUANIM_NORMALS)
+    float3 normalWS : TEXCOORD2;
+#endif
     UNITY_VERTEX_OUTPUT_STEREO
 };
 
@@ -33,6 +36,9 @@ GPUAnimDepthNormalsVaryings GPUAnimDepthNormalsVert(GPUAnimAttributes input)
     output.positionWS = TransformObjectToWorld(anim.positionOS);
     output.positionCS = TransformWorldToHClip(output.positionWS);
     output.alpha = anim.alpha;
+    #if defined(GPUANIM_NORMALS)
+    output.normalWS = _HasAnimNormals > 0.5 ? TransformObjectToWorldNormal(GPUAnimAnimateNormalOS(input.uv3)) : float3(0.0, 0.0, 0.0);
+    #endif
 #endif
     return output;
 }
@@ -40,9 +46,12 @@ GPUAnimDepthNormalsVaryings GPUAnimDepthNormalsVert(GPUAnimAttributes input)
 float4 GPUAnimDepthNormalsFrag(GPUAnimDepthNormalsVaryings input) : SV_Target
 {
     GPUAnimClipAlpha(input.alpha);
-    float3 normalWS = normalize(cross(ddy(input.positionWS), ddx(input.positionWS)));
-    // Whatever the API's derivative signs, the visible side faces the camera.
-    normalWS = dot(normalWS, _WorldSpaceCameraPos - input.positionWS) < 0.0 ? -normalWS : normalWS;
+    float3 normalWS = GPUAnimFlatNormalWS(input.positionWS, _WorldSpaceCameraPos);
+#if defined(GPUANIM_NORMALS)
+    float length2 = dot(input.normalWS, input.normalWS);
+    if (_HasAnimNormals > 0.5 && length2 > 1e-12)
+        normalWS = input.normalWS * rsqrt(length2);
+#endif
 #if UNITY_VERSION < 202120
     // URP 10 and 11: octahedral, as their DepthNormalsPass.hlsl writes it.
     return float4(PackNormalOctRectEncode(normalWS), 0.0, 0.0);

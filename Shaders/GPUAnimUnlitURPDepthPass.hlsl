@@ -1,5 +1,7 @@
-// GPU Anim Baker: ShadowCaster and DepthOnly passes of GPUAnimBaker/URP/Unlit. The animated
-// pose writes depth and casts the shadow (no T-pose); copies fainter than GPUANIM_ALPHA_CUTOFF do neither.
+// GPU Anim Baker: ShadowCaster and DepthOnly passes of GPUAnimBaker/URP/Unlit and GPUAnimBaker/URP/Lit.
+// The animated pose writes depth and casts the shadow (no T-pose); copies fainter than
+// GPUANIM_ALPHA_CUTOFF do neither. The lit shader (GPUANIM_NORMALS) biases the shadow along the
+// animated normal.
 
 #ifndef GPUANIMBAKER_UNLIT_URP_DEPTH_PASS_HLSL
 #define GPUANIMBAKER_UNLIT_URP_DEPTH_PASS_HLSL
@@ -51,13 +53,19 @@ GPUAnimDepthVaryings GPUAnimShadowVert(GPUAnimAttributes input)
     UNITY_INITIALIZE_VERTEX_OUTPUT_STEREO(output);
     GPUAnimVertex anim = GPUAnimAnimateVertex(input.uv3);
     float3 positionWS = TransformObjectToWorld(anim.positionOS);
+#if defined(GPUANIM_NORMALS)
+    // Without baked normals (0, 0, 0): depth bias only, as the unlit shader.
+    float3 normalWS = _HasAnimNormals > 0.5 ? TransformObjectToWorldNormal(GPUAnimAnimateNormalOS(input.uv3)) : float3(0.0, 0.0, 0.0);
+#else
+    // The unlit shader has no normals: depth bias only, no normal offset.
+    float3 normalWS = float3(0.0, 0.0, 0.0);
+#endif
 #if defined(_CASTING_PUNCTUAL_LIGHT_SHADOW)
     float3 lightDirectionWS = normalize(_LightPosition - positionWS);
 #else
     float3 lightDirectionWS = _LightDirection;
 #endif
-    // The baked mesh keeps no normals: depth bias only, no normal offset.
-    float4 positionCS = TransformWorldToHClip(ApplyShadowBias(positionWS, float3(0.0, 0.0, 0.0), lightDirectionWS));
+    float4 positionCS = TransformWorldToHClip(ApplyShadowBias(positionWS, normalWS, lightDirectionWS));
     output.positionCS = GPUAnimClampShadowDepth(positionCS);
     output.alpha = anim.alpha;
     return output;

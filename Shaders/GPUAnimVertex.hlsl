@@ -12,14 +12,19 @@
 float _GPUAnimTime;
 float _GPUAnimTimePrevious;
 
+// The clip played and the clip cross-faded from, from the material and per-instance properties.
+void GPUAnimInstancePlayback(out GPUAnimPlayback to, out GPUAnimPlayback from)
+{
+    float4 timeFrom = GPUANIM_INSTANCE(_AnimTimeFrom);
+    to = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClip), GPUANIM_INSTANCE(_AnimLength), GPUANIM_INSTANCE(_AnimTime));
+    from = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClipFrom), timeFrom.w, float4(timeFrom.xyz, -1.0));
+}
+
 // The animated vertex at clock time `now`.
 GPUAnimVertex GPUAnimAnimateVertexAt(float2 uv3, float now)
 {
-    float4 timeFrom = GPUANIM_INSTANCE(_AnimTimeFrom);
-    GPUAnimPlayback to = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClip), GPUANIM_INSTANCE(_AnimLength),
-        GPUANIM_INSTANCE(_AnimTime));
-    GPUAnimPlayback from = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClipFrom), timeFrom.w,
-        float4(timeFrom.xyz, -1.0));
+    GPUAnimPlayback to, from;
+    GPUAnimInstancePlayback(to, from);
     return GPUAnimAnimate(_AnimMap, _AnimMapLow, sampler_AnimMap, sampler_GPUAnim_PointClamp,
         _AnimMap_TexelSize, uv3, now, to, from,
         GPUANIM_INSTANCE(_AnimFade), _SamplerParams, _SamplerScale,
@@ -33,6 +38,16 @@ GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
     return GPUAnimAnimateVertexAt(uv3, _GPUAnimTime);
 }
 
+// The triangle's own normal from the screen derivatives of its world position, turned towards
+// the camera (whatever the API's derivative signs, the visible side faces it): what the unlit
+// depth-normals passes write, and what a lit pass draws when the bake stored no normals.
+float3 GPUAnimFlatNormalWS(float3 positionWS, float3 cameraPositionWS)
+{
+    float3 normal = cross(ddy(positionWS), ddx(positionWS));
+    normal *= rsqrt(max(dot(normal, normal), 1e-30));
+    return dot(normal, cameraPositionWS - positionWS) < 0.0 ? -normal : normal;
+}
+
 #if defined(GPUANIM_NORMALS)
 // The lit shaders (their inputs define GPUANIM_NORMALS and declare _AnimNormalMap and
 // _HasAnimNormals): the animated model-space normal at clock time `now`, at the same moment as
@@ -40,11 +55,8 @@ GPUAnimVertex GPUAnimAnimateVertex(float2 uv3)
 // normals (_HasAnimNormals 0), for which the passes use the triangle's own (flat) normal.
 float3 GPUAnimAnimateNormalAt(float2 uv3, float now)
 {
-    float4 timeFrom = GPUANIM_INSTANCE(_AnimTimeFrom);
-    GPUAnimPlayback to = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClip), GPUANIM_INSTANCE(_AnimLength),
-        GPUANIM_INSTANCE(_AnimTime));
-    GPUAnimPlayback from = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClipFrom), timeFrom.w,
-        float4(timeFrom.xyz, -1.0));
+    GPUAnimPlayback to, from;
+    GPUAnimInstancePlayback(to, from);
     float3 normal = GPUAnimAnimateNormal(_AnimNormalMap, sampler_GPUAnim_PointClamp, _AnimMap_TexelSize, uv3, now,
         to, from, GPUANIM_INSTANCE(_AnimFade), float4(_CopyCount, _FadeStep, _AnimStep, 0.0), _OffsetStep.xyz,
         GPUANIM_PLAY_MODE, GPUANIM_DISPLAY_MODE);
@@ -55,15 +67,6 @@ float3 GPUAnimAnimateNormalAt(float2 uv3, float now)
 float3 GPUAnimAnimateNormalOS(float2 uv3)
 {
     return GPUAnimAnimateNormalAt(uv3, _GPUAnimTime);
-}
-
-// The triangle's own normal from the screen derivatives of its world position, turned towards
-// the camera: what a lit pass draws when the bake stored no normals.
-float3 GPUAnimFlatNormalWS(float3 positionWS, float3 cameraPositionWS)
-{
-    float3 normal = cross(ddy(positionWS), ddx(positionWS));
-    normal *= rsqrt(max(dot(normal, normal), 1e-30));
-    return dot(normal, cameraPositionWS - positionWS) < 0.0 ? -normal : normal;
 }
 #endif
 
