@@ -1,8 +1,8 @@
 // GPU Anim Baker: decode of baked vertex animation maps.
 //
 // Pure HLSL: no Unity include, no uniforms, no keywords. Everything comes in as
-// arguments, so the same functions serve the Built-in RP and URP shaders, Shader
-// Graph custom functions and compute shaders. The bundle format it decodes is
+// arguments, so the same functions serve the Built-in RP and URP shaders and the Shader
+// Graph custom function (ShaderGraph/GPUAnimShaderGraph.hlsl). The bundle format it decodes is
 // Documentation~/bundle-format.md; the names here follow it.
 //
 // Maps are read as linear data with explicit-LOD fetches in the vertex stage; the vertex id
@@ -261,6 +261,16 @@ GPUAnimPlayback GPUAnimMakePlayback(float4 clip, float length, float4 time)
     playback.length = length;
     playback.time = time;
     return playback;
+}
+
+// The clip played and the clip cross-faded from, from the six per-instance properties
+// (_AnimClip, _AnimLength, _AnimTime, _AnimClipFrom, _AnimTimeFrom; timeFrom.w is the length of
+// the clip faded from, which never ends on its own).
+void GPUAnimMakePlaybacks(float4 clip, float length, float4 time, float4 clipFrom, float4 timeFrom,
+    out GPUAnimPlayback to, out GPUAnimPlayback from)
+{
+    to = GPUAnimMakePlayback(clip, length, time);
+    from = GPUAnimMakePlayback(clipFrom, timeFrom.w, float4(timeFrom.xyz, -1.0));
 }
 
 // An animated vertex: model-space position and alpha (fade x afterimage copy).

@@ -15,9 +15,8 @@ float _GPUAnimTimePrevious;
 // The clip played and the clip cross-faded from, from the material and per-instance properties.
 void GPUAnimInstancePlayback(out GPUAnimPlayback to, out GPUAnimPlayback from)
 {
-    float4 timeFrom = GPUANIM_INSTANCE(_AnimTimeFrom);
-    to = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClip), GPUANIM_INSTANCE(_AnimLength), GPUANIM_INSTANCE(_AnimTime));
-    from = GPUAnimMakePlayback(GPUANIM_INSTANCE(_AnimClipFrom), timeFrom.w, float4(timeFrom.xyz, -1.0));
+    GPUAnimMakePlaybacks(GPUANIM_INSTANCE(_AnimClip), GPUANIM_INSTANCE(_AnimLength), GPUANIM_INSTANCE(_AnimTime),
+        GPUANIM_INSTANCE(_AnimClipFrom), GPUANIM_INSTANCE(_AnimTimeFrom), to, from);
 }
 
 // The animated vertex at clock time `now`.
