@@ -35,8 +35,8 @@ import numpy as np
 
 from .manifest import ENCODINGS, PRECISIONS, load_manifest
 from .maps import load_maps, load_normal_maps
-from .shaders import (DEFAULT_PASSES, LIGHTINGS, PIPELINES, Compiler, ShaderError, UnknownName, find_package,
-                      parse_shader)
+from .shaders import (DEFAULT_PASSES, LIGHTINGS, PIPELINES, Compiler, ShaderError, ShaderPass, UnknownName,
+                      find_package, parse_shader)
 from .unitylib import INSTANCING_KEYWORD, TARGETS, LibraryError, library_root, library_target
 
 PLAY_KEYWORDS = {"loop": "_PLAY_LOOP", "once": "_PLAY_ONCE", "pingpong": "_PLAY_PINGPONG"}
@@ -310,12 +310,16 @@ class Player:
     ``library``: the library target the pass is compiled against (None: the compiler's, the
     stand-ins unless it was made with another). ``half_fetch``: maps (``_AnimMap``,
     ``_AnimMapLow``) whose fetches are rounded to half precision, as a mobile GPU samples a
-    texture declared at default precision (`default_precision_maps`)."""
+    texture declared at default precision (`default_precision_maps`). ``shader_pass``: a pass to
+    play in place of the package shader's (a `gpuanim.shaders.ShaderPass` built elsewhere, such
+    as a Shader Graph wrapper); it reads the same properties and the mesh's uv3 (``uv3``, or
+    ``uv2`` as Shader Graph names TEXCOORD2)."""
 
     def __init__(self, bundle: Path, clip: str, pipeline: str = "builtin", mode: str = "loop",
                  display: str = "normal", pass_name: Optional[str] = None, hardware_blend: bool = True,
                  instancing: bool = False, compiler: Optional[Compiler] = None, library=None,
-                 half_fetch: Sequence[str] = (), lighting: str = "unlit"):
+                 half_fetch: Sequence[str] = (), lighting: str = "unlit",
+                 shader_pass: Optional[ShaderPass] = None):
         if lighting not in LIGHTINGS:
             raise UnknownName("no lighting %r (lightings: %s)" % (lighting, ", ".join(LIGHTINGS)))
         self.manifest = load_manifest(Path(bundle))
@@ -333,8 +337,10 @@ class Player:
             raise ShaderError("the %s library cannot compile the %s shader; pick a %s target"
                               % (self.library, pipeline, pipeline))
         self.pipeline, self.lighting = pipeline, lighting
-        shader = parse_shader(self.compiler.package.shader_file(pipeline, lighting))
-        self.shader_pass = shader.pass_named(pass_name or DEFAULT_PASSES[(pipeline, lighting)])
+        if shader_pass is None:
+            shader = parse_shader(self.compiler.package.shader_file(pipeline, lighting))
+            shader_pass = shader.pass_named(pass_name or DEFAULT_PASSES[(pipeline, lighting)])
+        self.shader_pass = shader_pass
         keywords = [PLAY_KEYWORDS[mode], DISPLAY_KEYWORDS[display], PRECISION_KEYWORDS[self.manifest.precision]]
         if instancing:
             keywords.append(INSTANCING_KEYWORD)
@@ -554,7 +560,7 @@ class Player:
         ids = np.tile(np.arange(vertex_count, dtype=np.float32), copies)
         copy_index = np.repeat(np.arange(copies, dtype=np.float32), vertex_count)
         uv3 = np.stack([ids, copy_index], axis=1)
-        attributes = [name for name in self.program if name.endswith("uv3")]
+        attributes = [name for name in self.program if name.endswith(("uv3", "uv2"))]
         buffer_in = ctx.buffer(uv3.tobytes())
         # A stage that reads no vertex input (a pass that draws nothing) gets none.
         content = [(buffer_in, "2f", attributes[0])] if attributes else []
