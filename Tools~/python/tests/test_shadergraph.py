@@ -114,3 +114,36 @@ def test_wrappers_call_the_node_as_each_shader_graph_version_does():
         assert '#include "Packages/com.gpuanimbaker.baker/Shaders/ShaderGraph/GPUAnimShaderGraph.hlsl"' in text
     with pytest.raises(ValueError, match="no convention"):
         program("sg8", "urp-7.7.1/gles3")
+
+
+def test_shader_graph_maps_sample_at_default_precision_which_only_rgb24x2_cannot_take(bundles, capsys):
+    """Shader Graph declares texture properties TEXTURE2D (the platform's default precision: half on a
+    mobile GPU, unless Player Settings' Shader Precision Model is Unified), so every map fetch of the
+    node is rounded to fp16 there. Emulated on llvmpipe: rgb24, rgb24-axis and half stay within their
+    bound plus an fp16 rounding of the stored value (2^-12 of the map's extent); rgb24x2, whose two
+    bytes need 16 bits, breaks its bound many times over (shader-graph.md, Precision)."""
+    from gpuanim.decode import quantization_bound
+    from gpuanim.play import default_precision_maps
+    from test_play import allowance, frame_times
+    library = LIBRARIES["sg10-bare"][0]
+    wrapper = wrapper_pass("sg10-bare", library)
+    half = default_precision_maps(wrapper.program)
+    assert half == ["_AnimMap", "_AnimMapLow"]
+    reference = next(r for r in bundles.reference("Fox") if r["name"] == "Survey")
+    expected = reference["positions"].astype(np.float64)
+    ratios = {}
+    for precision in PRECISIONS:
+        player = Player(bundles.bake("Fox", precision), "Survey", "urp", "loop", compiler=bundles.compiler,
+                        library=library, hardware_blend=False, half_fetch=half, shader_pass=wrapper)
+        m = player.manifest
+        got = player.run(frame_times(player.clip)).positions[:, 0, 0]
+        error = np.abs(got - expected)
+        bound = quantization_bound(m, expected) + allowance(m)
+        fp16 = 0.0 if precision == "half" else 2.0 ** -12 * np.asarray(m.scale, np.float64)
+        ratios[precision] = ((error / bound).max(), (error / (bound + fp16)).max())
+    with capsys.disabled():
+        print("\nShader Graph maps fetched at fp16, worst error / bound, and / (bound + fp16 rounding): "
+              + ", ".join("%s %.3g, %.3g" % (p, a, b) for p, (a, b) in ratios.items()))
+    assert max(ratios[p][1] for p in ("rgb24", "rgb24-axis", "half")) <= 1.0
+    assert ratios["half"][0] <= 1.0
+    assert ratios["rgb24x2"][0] > 8.0
