@@ -61,9 +61,28 @@ def test_every_program_targets_shader_model_3(kind):
 
 
 def test_no_shader_uses_sv_vertexid():
-    for path in SHADERS.iterdir():
-        if path.suffix in (".shader", ".hlsl", ".cginc"):
-            assert "SV_VertexID" not in path.read_text(), path.name
+    paths = [p for p in SHADERS.rglob("*") if p.suffix in (".shader", ".hlsl", ".cginc")]
+    assert any(p.parent.name == "ShaderGraph" for p in paths)
+    for path in paths:
+        assert "SV_VertexID" not in path.read_text(), path.name
+
+
+def instancing_buffer(text: str):
+    """The (type, name) members of the GPUAnimInstance instancing buffer a source declares."""
+    block = re.search(r"UNITY_INSTANCING_BUFFER_START\(GPUAnimInstance\)(.*?)UNITY_INSTANCING_BUFFER_END", text, re.S)
+    return re.findall(r"UNITY_DEFINE_INSTANCED_PROP\((\w+),\s*(\w+)\)", block.group(1)) if block else None
+
+
+def test_shader_graph_node_reads_the_hand_written_shaders_per_instance_properties():
+    """GPUAnimPlayer's per-renderer values reach a Shader Graph material through the same instancing
+    buffer, with the same members, as the hand-written URP shaders'; the node's playback inputs are
+    the same properties."""
+    graph = (SHADERS / "ShaderGraph" / "GPUAnimShaderGraph.hlsl").read_text()
+    for source in ("GPUAnimUnlitURPInput.hlsl", "GPUAnimLitURPInput.hlsl"):
+        members = instancing_buffer((SHADERS / source).read_text())
+        assert members and instancing_buffer(graph) == members, source
+    for _, name in instancing_buffer(graph):
+        assert re.search(r"GPUANIM_SHADERGRAPH_INSTANCE\(%s," % name, graph), name
 
 
 def test_decode_include_is_stateless():
