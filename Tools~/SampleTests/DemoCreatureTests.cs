@@ -310,7 +310,7 @@ namespace GPUAnimBaker.Samples.Demo.Tests
         static string[] AllPaths()
         {
             var paths = new List<string> { DemoAssets.Mesh, DemoAssets.Clip, DemoAssets.Scene };
-            foreach (var name in new[] { "Creature", "CreatureTrail" })
+            foreach (var name in new[] { "Creature", "CreatureTrail", DemoShaderGraph.SourceName })
             {
                 paths.Add(DemoAssets.SourcePrefab(name));
                 paths.Add(DemoAssets.SourceMaterial(name));
@@ -333,6 +333,7 @@ namespace GPUAnimBaker.Samples.Demo.Tests
             // The bakes write into folders named after the source prefabs: no demo asset is inside one.
             Assert.That(paths, Has.None.StartsWith(DemoAssets.Folder + "/Creature/"));
             Assert.That(paths, Has.None.StartsWith(DemoAssets.Folder + "/CreatureTrail/"));
+            Assert.That(paths, Has.None.StartsWith(DemoAssets.Folder + "/" + DemoShaderGraph.SourceName + "/"));
         }
 
         [Test]

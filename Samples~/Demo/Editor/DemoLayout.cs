@@ -151,3 +151,80 @@ namespace GPUAnimBaker.Samples.Demo
         }
     }
 }
+
+namespace GPUAnimBaker.Samples.Demo
+{
+    /// <summary>
+    /// The demo's Shader Graph creature, decided without the engine: the sample's URP Lit graph
+    /// (ShaderGraph/GPUAnimLitGraph.shadergraph, with the package's GPUAnimVertex sub graph in its vertex stage), when the
+    /// demo makes a creature with it, what its bake stores and where it stands.
+    /// </summary>
+    public static class DemoShaderGraph
+    {
+        /// <summary>The sample graph's asset GUID (its .meta): the demo finds it by this wherever the sample was imported.</summary>
+        public const string GraphGuid = "2ce8c00d47cf4754a6273f023f9ce992";
+
+        /// <summary>The sample graph's file, relative to the sample's folder.</summary>
+        public const string GraphFile = "ShaderGraph/GPUAnimLitGraph.shadergraph";
+
+        /// <summary>The shader the sample graph declares.</summary>
+        public const string ShaderName = "GPUAnimBaker/Shader Graph/GPUAnimLitGraph";
+
+        /// <summary>The skinned source prefab of its bake, beside the others ("CreatureGraph.prefab").</summary>
+        public const string SourceName = "CreatureGraph";
+
+        /// <summary>The creature's name in the demo scene.</summary>
+        public const string ObjectName = "Shader Graph (URP Lit)";
+
+        /// <summary>URP's pipeline asset, URP 7 (Unity 2019.4) to URP 17 (Unity 6).</summary>
+        public const string UrpAssetType = "UnityEngine.Rendering.Universal.UniversalRenderPipelineAsset";
+
+        /// <summary>The normal encoding of the bake window's Normals On (and of Auto for a shader that reads normals).</summary>
+        public const string NormalEncoding = "oct24";
+
+        /// <summary>Whether a pipeline asset is URP's: <paramref name="typeNames"/> are the full names of its type and its base types.</summary>
+        public static bool IsUrp(IEnumerable<string> typeNames)
+        {
+            foreach (var name in typeNames)
+                if (name == UrpAssetType) return true;
+            return false;
+        }
+
+        /// <summary>
+        /// Why the demo makes no Shader Graph creature, or null when it makes one: with URP and Shader Graph installed
+        /// (<paramref name="packagesInstalled"/>, the sample assembly's version defines) and URP the project's current
+        /// pipeline. Otherwise the demo uses the hand-written shaders only.
+        /// </summary>
+        public static string Skipped(bool packagesInstalled, bool urpIsCurrent)
+        {
+            if (!packagesInstalled) return "no Shader Graph creature: URP and Shader Graph are not installed";
+            if (!urpIsCurrent) return "no Shader Graph creature: the project's render pipeline (Graphics settings, or the quality level's pipeline asset) is not URP";
+            return null;
+        }
+
+        /// <summary>
+        /// The normals the bake stores, as the bake window's Normals Auto decides: <see cref="NormalEncoding"/> when the
+        /// shader reads baked normals (it declares <c>_AnimNormalMap</c>, as the sample graph does), else none.
+        /// </summary>
+        public static string Normals(bool shaderReadsNormals) => shaderReadsNormals ? NormalEncoding : null;
+
+        /// <summary>What a <see cref="BakeException"/> about the sample graph names: the asset its GUID points at, or its file.</summary>
+        public static string Subject(string path) => string.IsNullOrEmpty(path) ? GraphFile : path;
+
+        /// <summary>
+        /// Why the sample graph cannot be used, or null when it can: <paramref name="path"/> is where its GUID points
+        /// (empty when no asset has it) and <paramref name="isShader"/> whether that asset imported as a shader.
+        /// </summary>
+        public static string Missing(string path, bool isShader)
+        {
+            if (string.IsNullOrEmpty(path))
+                return $"no asset in the project has the sample graph's GUID {GraphGuid}: import the demo sample again (Package Manager > GPU Anim Baker > Samples), which brings it (the demo needs it when URP is the render pipeline); nothing was written";
+            if (!isShader)
+                return $"did not import as a shader ('{ShaderName}'): open it in Shader Graph, fix what the Console names and build the demo again; nothing was written";
+            return null;
+        }
+
+        /// <summary>X of the creature: one place past look 1 of the row of looks, so it stands beside the hand-written shader's normal look.</summary>
+        public static float X(int lookCount, float spacing) => DemoLayout.RecipeX(-1, lookCount, spacing);
+    }
+}

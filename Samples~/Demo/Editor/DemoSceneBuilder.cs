@@ -13,7 +13,9 @@ namespace GPUAnimBaker.Samples.Demo
     /// Tools > GPU Anim Baker > Samples > Build Demo Scene: makes the demo creature (a skinned mesh
     /// with bones and a Legacy clip, built in code by <see cref="DemoCreature"/>), bakes it twice (a
     /// crowd prefab, and one with afterimage copies) and builds a scene with an instanced crowd and
-    /// the six afterimage looks side by side. Everything goes into <see cref="DemoAssets.Folder"/>;
+    /// the six afterimage looks side by side. With URP and Shader Graph installed and URP the current
+    /// pipeline it bakes a third, lit by the sample's Shader Graph (<see cref="DemoShaderGraph"/>),
+    /// and stands it beside the looks. Everything goes into <see cref="DemoAssets.Folder"/>;
     /// running it again updates the demo's own assets there in place and refuses to write over
     /// anything else (<see cref="DemoAssets.Refusal"/>).
     /// </summary>
@@ -81,6 +83,7 @@ namespace GPUAnimBaker.Samples.Demo
             if (EditorApplication.isPlayingOrWillChangePlaymode)
                 throw new BakeException(DemoAssets.Folder, "the demo is built in edit mode; leave Play mode and run it again");
             Existing<SceneAsset>(DemoAssets.Scene); // refuses a scene the demo did not make
+            var graphShader = GraphShader(out var graphSkipped); // refuses a missing graph before anything is written
             var buildScene = replaceScene || SceneAsset() == null;
             // A new scene replaces the open ones: offer to save their changes first.
             if (buildScene && !EditorSceneManager.SaveCurrentModifiedScenesIfUserWantsTo())
@@ -94,6 +97,7 @@ namespace GPUAnimBaker.Samples.Demo
             var clip = SaveClip(creature);
             var crowdSource = SaveSource(creature, "Creature", mesh, clip, new Color(1f, 0.55f, 0.2f));
             var trailSource = SaveSource(creature, "CreatureTrail", mesh, clip, new Color(0.35f, 0.8f, 1f));
+            var graphSource = graphShader != null ? SaveSource(creature, DemoShaderGraph.SourceName, mesh, clip, new Color(0.55f, 0.9f, 0.35f)) : null;
             AssetDatabase.SaveAssets();
 
             var crowd = GPUAnimBake.Bake(crowdSource);
@@ -103,18 +107,23 @@ namespace GPUAnimBaker.Samples.Demo
                 Copies = DemoLayout.TrailCopies, MaxOffsetStepX = offset[0], MaxOffsetStepY = offset[1], MaxOffsetStepZ = offset[2]
             });
             var looks = SaveLookMaterials(trail);
+            // The bake window's Normals Auto: the graph declares _AnimNormalMap, so the bake stores the normals it lights with.
+            var graph = graphShader != null
+                ? GPUAnimBake.Bake(graphSource, new BakeSettings { Normals = DemoShaderGraph.Normals(graphShader.FindPropertyIndex(ShaderPropertyNames.AnimNormalMap) >= 0) }, null, graphShader)
+                : null;
             AssetDatabase.SaveAssets();
+            var graphNote = graphSkipped != null ? " (" + graphSkipped + ")" : "";
             if (!buildScene)
             {
-                Debug.Log("GPU Anim Baker demo: rebuilt and re-baked the demo's assets; kept " + DemoAssets.Scene);
+                Debug.Log("GPU Anim Baker demo: rebuilt and re-baked the demo's assets; kept " + DemoAssets.Scene + graphNote);
                 return null;
             }
-            FillScene(crowd, trail, looks);
+            FillScene(crowd, trail, looks, graph);
             if (!EditorSceneManager.SaveScene(scene, DemoAssets.Scene))
                 throw new BakeException(DemoAssets.Scene, "Unity could not save the demo scene; check that the file is writable and build the demo again");
             Label(SceneAsset());
             Selection.activeObject = SceneAsset();
-            Debug.Log("GPU Anim Baker demo: built " + DemoAssets.Scene + "; press Play to see the crowd's random start offsets and fades.");
+            Debug.Log("GPU Anim Baker demo: built " + DemoAssets.Scene + graphNote + "; press Play to see the crowd's random start offsets and fades.");
             return DemoAssets.Scene;
         }
 
@@ -291,7 +300,7 @@ namespace GPUAnimBaker.Samples.Demo
             return looks;
         }
 
-        static void FillScene(GameObject crowdPrefab, GameObject trailPrefab, Material[] looks)
+        static void FillScene(GameObject crowdPrefab, GameObject trailPrefab, Material[] looks, GameObject graphPrefab)
         {
             var ground = GameObject.CreatePrimitive(PrimitiveType.Plane);
             ground.name = "Ground";
@@ -328,6 +337,16 @@ namespace GPUAnimBaker.Samples.Demo
                 Keep(look, look.transform, renderer);
             }
 
+            // The Shader Graph creature beside look 1, the hand-written shader's normal look: the same pose, lit
+            // through the graph by the scene's light, played by the bake's GPUAnimPlayer as any baked prefab.
+            if (graphPrefab != null)
+            {
+                var graph = (GameObject)PrefabUtility.InstantiatePrefab(graphPrefab);
+                graph.name = DemoShaderGraph.ObjectName;
+                graph.transform.localPosition = new Vector3(DemoShaderGraph.X(recipes.Length, 1.6f), 0f, 2.5f);
+                Keep(graph, graph.transform);
+            }
+
             var camera = Camera.main;
             if (camera != null)
             {
@@ -341,6 +360,38 @@ namespace GPUAnimBaker.Samples.Demo
         {
             foreach (var target in changed) PrefabUtility.RecordPrefabInstancePropertyModifications(target);
         }
+
+        /// <summary>
+        /// The sample graph's shader when the demo makes its Shader Graph creature: URP and Shader Graph installed (the
+        /// assembly's version defines GPUANIM_URP and GPUANIM_SHADERGRAPH) and URP the current pipeline; else null, with
+        /// <paramref name="skipped"/> saying why. Found by the graph's GUID wherever the sample was imported; throws
+        /// <see cref="BakeException"/> when it is missing or did not import as a shader.
+        /// </summary>
+        static Shader GraphShader(out string skipped)
+        {
+#if GPUANIM_URP && GPUANIM_SHADERGRAPH
+            skipped = DemoShaderGraph.Skipped(true, IsUrp(GraphicsSettings.currentRenderPipeline));
+            if (skipped != null) return null;
+            var path = AssetDatabase.GUIDToAssetPath(DemoShaderGraph.GraphGuid);
+            var shader = string.IsNullOrEmpty(path) ? null : AssetDatabase.LoadAssetAtPath<Shader>(path);
+            var missing = DemoShaderGraph.Missing(path, shader != null);
+            if (missing != null) throw new BakeException(DemoShaderGraph.Subject(path), missing);
+            return shader;
+#else
+            skipped = DemoShaderGraph.Skipped(false, false);
+            return null;
+#endif
+        }
+
+#if GPUANIM_URP && GPUANIM_SHADERGRAPH
+        /// <summary>Whether <paramref name="pipeline"/> is URP's asset (or derives from it), by type name: the sample references no URP assembly.</summary>
+        static bool IsUrp(RenderPipelineAsset pipeline)
+        {
+            var names = new List<string>();
+            for (var type = pipeline != null ? pipeline.GetType() : null; type != null; type = type.BaseType) names.Add(type.FullName);
+            return DemoShaderGraph.IsUrp(names);
+        }
+#endif
 
         /// <summary>A lit shader for the skinned source (only seen if you open its prefab): the pipeline's default, or Standard.</summary>
         static Shader SourceShader()

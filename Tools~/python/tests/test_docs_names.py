@@ -23,10 +23,13 @@ keyword             ALL_CAPS with an underscore (``_PLAY_LOOP``, ``GPUANIM_ALPHA
                     ``_DISPLAY_*`` is a wildcard that must match at least one): on a preprocessor
                     line (``#pragma``, ``#if``, ``#ifdef``, ``#elif``, ``#define``, ...) of a
                     shader file. An all-caps name without a leading underscore may instead be
-                    an environment variable the tools read.
+                    an environment variable the tools read, or a define an asmdef's
+                    ``versionDefines`` sets (``GPUANIM_URP``).
 pragma              a code span ``#pragma ...`` or an engine keyword set such as
                     ``multi_compile_instancing``: on a ``#pragma`` line of a shader file.
-shader              ``GPUAnimBaker/...``: declared by ``Shader "..."`` in Shaders/.
+shader              ``GPUAnimBaker/...`` (a ``Shader Graph/`` segment may hold its space): declared
+                    by ``Shader "..."`` in Shaders/, or a Shader Graph asset's shader (``*.shadergraph``
+                    in Shaders/ or Samples~/: its ``m_Path``, then its file name).
 menu                "A > B > C" starting with a Unity top-level menu (Tools, Assets, GameObject,
                     Window, Edit, File, Help, Component, Add Component), in bold, code or plain
                     text: equal to a ``[MenuItem]`` path of a .cs file in Editor/, Runtime/ or
@@ -71,7 +74,9 @@ api                 a ``GPUAnim*`` identifier or dotted name anywhere, a dotted 
                     fields, events, enum values, nested types; partial files and our base types
                     searched; for MonoBehaviour and the like also UNITY_INHERITED_MEMBERS). A
                     ``GPUAnim*`` name may also be an HLSL function or struct of Shaders/ (e.g.
-                    ``GPUAnimAnimate``). A bare PascalCase code span may also be a public member
+                    ``GPUAnimAnimate``), the Name of a Shader Graph custom function there (Shader
+                    Graph appends the precision: ``GPUAnimShaderGraph`` for ``GPUAnimShaderGraph_float``),
+                    or a Shader Graph or Sub Graph asset of Shaders/ or Samples~/ (its file name). A bare PascalCase code span may also be a public member
                     or enum value of one of our types (``IsPlaying``, ``FadeOut``), a name in the
                     shaders (a pass or tag name, the ``UnityPerMaterial`` buffer), a C# string
                     value (a texture format such as ``RGBAHalf``), or Unity's, in UNITY_API.
@@ -153,13 +158,15 @@ UNITY_BASES = {"MonoBehaviour", "Behaviour", "Component", "ScriptableObject", "O
                "EditorWindow", "Editor", "ShaderGUI", "AssetPostprocessor", "ScriptableSingleton"}
 
 # Bare file names with these extensions are source files of this repo and must exist.
-SOURCE_EXTENSIONS = {".cs", ".py", ".hlsl", ".cginc", ".shader", ".md", ".asmdef", ".toml", ".sh"}
+SOURCE_EXTENSIONS = {".cs", ".py", ".hlsl", ".cginc", ".shader", ".md", ".asmdef", ".toml", ".sh",
+                     ".shadergraph", ".shadersubgraph"}
 
 # Last segments that make a dotted name a file name rather than an API name.
 FILE_EXTENSIONS = {"cs", "py", "hlsl", "cginc", "shader", "md", "json", "asset", "mat", "prefab", "png",
                    "npy", "npz", "obj", "fbx", "exe", "dll", "asmdef", "meta", "txt", "html", "unity",
                    "toml", "sh", "git", "blend", "glb", "gltf", "xml", "spv", "glsl", "anim", "controller",
-                   "mask", "overridecontroller", "physicmaterial", "rendertexture", "jpg", "exr", "tga", "psd", "log"}
+                   "mask", "overridecontroller", "physicmaterial", "rendertexture", "jpg", "exr", "tga", "psd", "log",
+                   "shadergraph", "shadersubgraph"}
 
 TOP_MENUS = ("Add Component", "Component", "Tools", "Assets", "GameObject", "Window", "Edit", "File", "Help")
 
@@ -590,6 +597,15 @@ class SourceIndex:
                         self.shader_keywords.update(IDENT.findall(s[directive.end():]))
                     if directive and directive.group(1) == "pragma":
                         self.pragma_lines.append(" ".join(s.split()))
+        # Shader Graph assets: a graph's shader is its m_Path (the first, the graph's own, in every
+        # format Shader Graph writes) and its file name; graphs and sub graphs are named by their files.
+        self.graph_assets = set()
+        for folder in ("Shaders", "Samples~"):
+            for path in walk(self.root / folder, ".shadergraph", ".shadersubgraph"):
+                self.graph_assets.add(path.stem)
+                found = re.search(r"\"m_Path\"\s*:\s*\"((?:[^\"\\]|\\.)*)\"", read(path), A)
+                if path.suffix == ".shadergraph" and found:
+                    self.shader_names.add((found.group(1) + "/" if found.group(1) else "") + path.stem)
 
     # C# ---------------------------------------------------------------------------------------
     def _csharp(self):
@@ -608,11 +624,13 @@ class SourceIndex:
                 for ns in re.findall(r"\bnamespace\s+([\w.]+)", strip_cs(read(path))[1], A):
                     parts = ns.split(".")
                     self.namespaces.update(".".join(parts[:k]) for k in range(1, len(parts) + 1))
-        self.assemblies = set()
+        self.assemblies, self.version_defines = set(), set()
         for path in walk(self.root, ".asmdef"):
             try:
-                self.assemblies.add(json.loads(read(path))["name"])
-            except (ValueError, KeyError):
+                asmdef = json.loads(read(path))
+                self.assemblies.add(asmdef["name"])
+                self.version_defines.update(d["define"] for d in asmdef.get("versionDefines", []))
+            except (ValueError, KeyError, TypeError):
                 pass
         self.all_members, self.inspector_labels = set(), set()
         for infos in self.types.values():
@@ -769,7 +787,7 @@ class SourceIndex:
 
 # --- extraction -------------------------------------------------------------------------------
 
-SHADER_NAME = re.compile(r"(?<![\w/.-])GPUAnimBaker/[\w/]*\w", A)
+SHADER_NAME = re.compile(r"(?<![\w/.-])GPUAnimBaker/(?:Shader Graph/)?[\w/]*\w", A)
 UNDERSCORE_NAME = re.compile(r"(?<![\w<>./$#-])_[A-Z][A-Za-z0-9_*]*(?![\w<>*]|\.[A-Za-z])", A)
 CAPS_NAME = re.compile(r"(?<![\w<>./$#-])[A-Z][A-Z0-9]*_[A-Z0-9_*]*[A-Z0-9*](?![\w<>*]|\.[A-Za-z])", A)
 CHAIN = re.compile(r"(?<![\w/.~$#@\\-])([A-Za-z_]\w*(?:\.[A-Za-z_]\w*)*)(?![\w/~-])", A)
@@ -1065,7 +1083,7 @@ def check_keyword(name, index):
         return "keyword wildcard %s matches no keyword of the shaders" % t
     if t in index.shader_keywords:
         return None
-    if not t.startswith("_") and t in index.environment:
+    if not t.startswith("_") and (t in index.environment or t in index.version_defines):
         return None
     return "keyword %s is on no #pragma / #if / #define line of Shaders/" % t
 
@@ -1207,7 +1225,8 @@ def resolve_chain(chain: str, index: SourceIndex, span: bool) -> Optional[str]:
     infos = index.type_infos(head, namespace)
     if not infos:
         if namespace is None:
-            if head.startswith("GPUAnim") and head in index.hlsl_declarations and len(rest) == 1:
+            if head.startswith("GPUAnim") and len(rest) == 1 and (
+                    head in index.hlsl_declarations or head + "_float" in index.hlsl_declarations or head in index.graph_assets):
                 return None
             if span:
                 if len(rest) == 1 and (head in index.all_members or head in index.shader_identifiers or head in index.cs_literals):
@@ -1406,10 +1425,35 @@ def test_a_file_name_is_not_read_as_a_property():
     assert not [k for k in problems(doc) if k[0] in ("property", "keyword")]
 
 
+def test_an_asmdef_version_define_is_a_keyword_name():
+    assert found("`GPUANIM_URP` and `GPUANIM_SHADERGRAPH`\n") >= {("keyword", "GPUANIM_URP"), ("keyword", "GPUANIM_SHADERGRAPH")}
+    assert missing("`GPUANIM_HDRP`\n") == {("keyword", "GPUANIM_HDRP")}
+
+
 def test_a_wrong_shader_name_is_reported():
     doc = "Materials of `GPUAnimBaker/Unlit` and GPUAnimBaker/URP/Unlit, not `GPUAnimBaker/Unlitt`.\n"
     assert found(doc) >= {("shader", "GPUAnimBaker/Unlit"), ("shader", "GPUAnimBaker/URP/Unlit")}
     assert missing(doc) == {("shader", "GPUAnimBaker/Unlitt")}
+
+
+def test_shader_graph_assets_name_their_shader_their_graph_and_their_function(tmp_path):
+    (tmp_path / "Shaders" / "ShaderGraph").mkdir(parents=True)
+    (tmp_path / "Samples~" / "Demo" / "ShaderGraph").mkdir(parents=True)
+    (tmp_path / "Shaders" / "ShaderGraph" / "GPUAnimNode.shadersubgraph").write_text('{"m_Path": "Sub Graphs"}')
+    (tmp_path / "Samples~" / "Demo" / "ShaderGraph" / "GPUAnimGraph.shadergraph").write_text(
+        '{\n    "m_SerializedProperties": [],\n    "m_Path": "GPUAnimBaker/Shader Graph"\n}')
+    (tmp_path / "Shaders" / "ShaderGraph" / "F.hlsl").write_text("void GPUAnimFunc_float(float x, out float y)\n{\n}\n")
+    index = SourceIndex(tmp_path)
+    assert "GPUAnimBaker/Shader Graph/GPUAnimGraph" in index.shader_names
+    assert "Sub Graphs/GPUAnimNode" not in index.shader_names  # a sub graph makes no shader
+    doc = ("The graph `GPUAnimBaker/Shader Graph/GPUAnimGraph`, not GPUAnimBaker/Shader Graph/GPUAnimGrap, "
+           "holds GPUAnimNode (`GPUAnimGraph.shadergraph`), whose Custom Function is GPUAnimFunc, not GPUAnimFun.\n")
+    result = {(n.kind, n.text): check(n, index) for n in extract(doc, "Documentation~/fake.md", index)}
+    assert {k for k, v in result.items() if v is None} >= {
+        ("shader", "GPUAnimBaker/Shader Graph/GPUAnimGraph"), ("api", "GPUAnimNode"), ("api", "GPUAnimFunc"),
+        ("path", "GPUAnimGraph.shadergraph")}
+    assert {k for k, v in result.items() if v} == {
+        ("shader", "GPUAnimBaker/Shader Graph/GPUAnimGrap"), ("api", "GPUAnimFun")}
 
 
 def test_a_wrong_menu_path_is_reported():
