@@ -184,7 +184,7 @@ namespace GPUAnimBaker.Editor
                 time.vectorValue = new Vector4(v.x, v.y, speed, v.w);
             }
             EditorGUI.showMixedValue = false;
-            Toggle(FindProperty("_HardwareBlend", properties, true), T("hardwareBlend"));
+            Toggle(FindProperty(ShaderPropertyNames.HardwareBlend, properties, true), T("hardwareBlend"));
 
             // Read-only by default: the baker sets them, and a typo breaks the decode.
             editSamplerParams = EditorGUILayout.Toggle(T("editSamplerParams"), editSamplerParams);

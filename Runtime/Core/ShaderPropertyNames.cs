@@ -48,6 +48,9 @@ namespace GPUAnimBaker
         /// <summary>Per instance: (start time, time offset, speed, length) of the clip cross-faded from.</summary>
         public const string AnimTimeFrom = "_AnimTimeFrom";
 
+        /// <summary>1: blend two frames with one bilinear fetch where the map allows it (the artist's toggle, default on).</summary>
+        public const string HardwareBlend = "_HardwareBlend";
+
         /// <summary>Lit shaders: the map set's normal texture (oct24, point-sampled at the positions' texel address). A shader that declares it reads normals, so a bake for it stores them (<see cref="NormalsRule.Resolve"/>).</summary>
         public const string AnimNormalMap = "_AnimNormalMap";
 

@@ -7,8 +7,10 @@
 //
 // - Texture2D + SamplerState (Shader Graph 7 to 9, and every node Shader Graph 10+ upgraded from a
 //   7-9 file, which it marks "bare" and passes .tex and .samplerstate): the maps as Texture2D, then
-//   the map's SamplerState (bilinear, read only for the one-fetch frame blend). The texel size comes
-//   from the map (GetDimensions). This is the signature the shipped sub graph uses in every version.
+//   the map's SamplerState (bilinear, read only for the one-fetch frame blend, which stays between
+//   two rows of one clip at a texel centre's x, so its wrap mode does not matter: the sub graph
+//   leaves it unconnected, Shader Graph's linear-repeat default). The texel size comes from the map
+//   (GetDimensions). This is the signature the shipped sub graph uses in every version.
 // - UnityTexture2D (a Custom Function node made in Shader Graph 10+): the maps as UnityTexture2D,
 //   each with its own sampler and texel size (Core's Texture.hlsl); no SamplerState input.
 //

@@ -2,10 +2,8 @@
 
 The GPUAnimVertex sub graph node in a graph's vertex stage: the material properties on its inputs,
 its Position, Normal and Tangent on the vertex stage, its Alpha on the fragment stage's Alpha.
-The ports are read from the custom function's signature in
-Shaders/ShaderGraph/GPUAnimShaderGraph.hlsl (the Texture2D + SamplerState GPUAnimShaderGraph_float),
-less the inputs the sub graph feeds itself (the mesh's uv3, normal and tangent, the sampler), so the
-picture follows the spec. Pillow only; its built-in font.
+The ports are read from the sub graph itself (Shaders/ShaderGraph/GPUAnimVertex.shadersubgraph: its
+properties and its output node's slots), so the picture follows the file Shader Graph imports. Pillow only; its built-in font.
 
 Usage, from the repository root::
 
@@ -13,7 +11,7 @@ Usage, from the repository root::
 """
 
 import argparse
-import re
+import json
 import sys
 from pathlib import Path
 from typing import List, Tuple
@@ -21,7 +19,7 @@ from typing import List, Tuple
 from PIL import Image, ImageDraw, ImageFont
 
 ROOT = Path(__file__).resolve().parents[2]
-HLSL = ROOT / "Shaders" / "ShaderGraph" / "GPUAnimShaderGraph.hlsl"
+SUB_GRAPH = ROOT / "Shaders" / "ShaderGraph" / "GPUAnimVertex.shadersubgraph"
 
 # Inputs the sub graph feeds itself: the UV node on channel UV2 (the mesh's uv3, TEXCOORD2), the
 # object-space Normal Vector and Tangent Vector nodes, and the map's sampler state.
@@ -45,19 +43,30 @@ NODE, HEADER, WIRE = (58, 58, 58), (78, 78, 78), (200, 200, 200)
 SCALE = 2  # drawn at twice the size, then halved: smooth edges without anti-aliasing support
 
 
+# The sub graph's serialized types as the picture names them (Shader Graph's port names).
+PROPERTY_TYPES = {"UnityEditor.ShaderGraph.TextureShaderProperty": "Texture2D",
+                  "UnityEditor.ShaderGraph.Vector4ShaderProperty": "float4",
+                  "UnityEditor.ShaderGraph.Vector1ShaderProperty": "float"}
+SLOT_TYPES = {"UnityEditor.ShaderGraph.Vector3MaterialSlot": "float3",
+              "UnityEditor.ShaderGraph.Vector1MaterialSlot": "float"}
+
+
 def node_ports(text: str) -> Tuple[List[Tuple[str, str]], List[Tuple[str, str]]]:
-    """(inputs, outputs) of the sub graph node, each (name, HLSL type), from the custom function's
-    Texture2D + SamplerState float entry point: its parameters less INNER_INPUTS, outputs the out ones."""
-    match = re.search(r"void\s+GPUAnimShaderGraph_float\s*\(([^)]*)\)", text)
-    if not match:
-        raise ValueError("no GPUAnimShaderGraph_float in the custom function")
+    """(inputs, outputs) of the sub graph node, each (name, type), from the sub graph file's text: its
+    blackboard properties in order (named by reference, less the underscore, as the node shows the
+    custom function's parameters) and its output node's slots."""
+    graph = json.loads(text)
     inputs, outputs = [], []
-    for parameter in match.group(1).split(","):
-        words = parameter.split()
-        if words[0] == "out":
-            outputs.append((words[2], words[1]))
-        elif words[1] not in INNER_INPUTS:
-            inputs.append((words[1], words[0]))
+    for element in graph["m_SerializedProperties"]:
+        data = json.loads(element["JSONnodeData"])
+        inputs.append((data["m_OverrideReferenceName"].lstrip("_"), PROPERTY_TYPES[element["typeInfo"]["fullName"]]))
+    for element in graph["m_SerializableNodes"]:
+        if element["typeInfo"]["fullName"] == "UnityEditor.ShaderGraph.SubGraphOutputNode":
+            for slot in json.loads(element["JSONnodeData"])["m_SerializableSlots"]:
+                data = json.loads(slot["JSONnodeData"])
+                outputs.append((data["m_DisplayName"], SLOT_TYPES[slot["typeInfo"]["fullName"]]))
+    if not inputs or not outputs:
+        raise ValueError("the sub graph has no properties or no outputs")
     return inputs, outputs
 
 
@@ -162,7 +171,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", required=True, help="PNG to write")
     args = parser.parse_args(argv)
-    inputs, outputs = node_ports(HLSL.read_text(encoding="utf-8"))
+    inputs, outputs = node_ports(SUB_GRAPH.read_text(encoding="utf-8"))
     draw_picture(inputs, outputs).save(args.out, optimize=True)
     print("wrote %s: %d inputs, %d outputs" % (args.out, len(inputs), len(outputs)))
     return 0

@@ -34,7 +34,6 @@ LIT_SHADER = Path("Shaders/GPUAnimLitURP.shader")
 UNLIT_SHADER = Path("Shaders/GPUAnimUnlitURP.shader")
 PROPERTY_NAMES = Path("Runtime/Core/ShaderPropertyNames.cs")
 MATERIAL_BUILDER = Path("Editor/MaterialBuilder.cs")
-SHADER_GUI = Path("Editor/GPUAnimShaderGUI.cs")
 
 T = "UnityEditor.ShaderGraph."
 
@@ -558,12 +557,9 @@ def custom_function_problems(graph: Graph, hlsl_text: str, hlsl_guid: str) -> Li
 
 def package_property_names(root: Path = REPO_ROOT) -> Dict[str, str]:
     """{reference: where the package's C# names it}: the constants of ShaderPropertyNames.cs,
-    MaterialBuilder's colour targets (TargetTexture, TargetColor: the colour texture and colour a
-    material gets) and the properties the material inspector finds by name (GPUAnimShaderGUI's
-    FindProperty("..."): _HardwareBlend, which ShaderPropertyNames lacks)."""
+    and MaterialBuilder's colour targets (TargetTexture, TargetColor: the colour texture and colour a
+    material gets)."""
     names = {}
-    for match in re.finditer(r'FindProperty\(\s*"(_\w+)"', (root / SHADER_GUI).read_text(encoding="utf-8")):
-        names[match.group(1)] = "GPUAnimShaderGUI (FindProperty)"
     for match in re.finditer(r'const\s+string\s+(Target(?:Texture|Color))\s*=\s*"(\w+)"\s*;',
                              (root / MATERIAL_BUILDER).read_text(encoding="utf-8")):
         names[match.group(2)] = "MaterialBuilder.%s" % match.group(1)
@@ -614,8 +610,8 @@ def property_problems(graph: Graph, names: Dict[str, str], shader: Dict[str, tup
         reference = data.get("m_OverrideReferenceName")
         what = "%s: property %r (%s)" % (graph.name, data.get("m_Name"), reference)
         if reference not in names:
-            found.append("%s: reference %s is not a name of the package's (%s, MaterialBuilder's colour targets, "
-                         "GPUAnimShaderGUI's FindProperty)" % (what, reference, PROPERTY_NAMES.name))
+            found.append("%s: reference %s is not a name of the package's (%s, MaterialBuilder's colour targets)"
+                         % (what, reference, PROPERTY_NAMES.name))
         if reference not in shader:
             found.append("%s: reference %s is not a property of %s" % (what, reference, shader_name))
             continue

@@ -1,14 +1,14 @@
-"""The manual's Shader Graph wiring picture (Tools~/shadergraph/wiring.py) follows the custom function.
+"""The manual's Shader Graph wiring picture (Tools~/shadergraph/wiring.py) follows the sub graph.
 
-The sub graph node it draws has the custom function's inputs less those the sub graph feeds itself,
-and those are the hand-written shaders' material properties by name, so a graph's blackboard uses
-the names the bake, GPUAnimMaterials and GPUAnimPlayer write.
+The sub graph node it draws has the sub graph's properties as inputs, and those are the hand-written
+shaders' material properties by name, so a graph's blackboard uses the names the bake,
+GPUAnimMaterials and GPUAnimPlayer write; the committed picture is the one the script draws.
 """
 import importlib.util
 import re
 from pathlib import Path
 
-from PIL import Image
+from PIL import Image, ImageChops
 
 ROOT = Path(__file__).resolve().parents[3]
 PICTURE = ROOT / "Documentation~" / "images" / "shader-graph-wiring.png"
@@ -30,7 +30,7 @@ PROPERTIES = ["_AnimMap", "_AnimMapLow", "_AnimNormalMap", "_SamplerParams", "_S
 
 
 def ports():
-    return wiring.node_ports(wiring.HLSL.read_text(encoding="utf-8"))
+    return wiring.node_ports(wiring.SUB_GRAPH.read_text(encoding="utf-8"))
 
 
 def test_the_node_has_the_material_properties_as_inputs():
@@ -57,3 +57,5 @@ def test_the_picture_is_drawn_at_the_manuals_size(tmp_path):
     assert wiring.main(["--out", str(out)]) == 0
     with Image.open(out) as fresh, Image.open(PICTURE) as committed:
         assert fresh.size == committed.size
+        assert ImageChops.difference(fresh.convert("RGB"), committed.convert("RGB")).getbbox() is None, \
+            "the committed picture is out of date: run Tools~/shadergraph/wiring.py --out " + str(PICTURE)
