@@ -11,16 +11,25 @@ namespace GPUAnimBaker.Trace
     /// times (alpha, play time, cross-fade weight). The shader tests replay the properties on
     /// llvmpipe and compare, so the C# state machine and the HLSL decode cannot drift apart.
     /// Usage: gpuanim-player-trace FIRSTROW,FRAMES,ROWS,LOOP,LENGTH FIRSTROW,FRAMES,ROWS,LOOP,LENGTH
+    /// <para>
+    /// With <c>--clock FIRSTROW,FRAMES,ROWS,LOOP,LENGTH</c> it prints instead, per play mode (loop, once,
+    /// ping-pong) and play time along edge cases (0, frame times, near and mid frame, the loop wrap, negative
+    /// times, several cycles, ping-pong turnarounds), the clip time and frames ClipClock says the shader's
+    /// GPUAnimClipTime and GPUAnimFramesAt show: {"mode", "time", "clipTime", "frame0", "frame1", "weight"}.
+    /// </para>
     /// </summary>
     static class PlayerTrace
     {
         static int Main(string[] args)
         {
-            if (args.Length != 2)
+            if (args.Length == 2 && args[0] == "--clock")
             {
-                Console.Error.WriteLine("usage: gpuanim-player-trace CLIP_A CLIP_B   (each FIRSTROW,FRAMES,ROWS,LOOP,LENGTH)");
-                return 2;
+                PlayerClip clip;
+                if (!TryParseClock(args[1], out clip)) return Usage();
+                Clock(clip);
+                return 0;
             }
+            if (args.Length != 2) return Usage();
             var a = Parse(args[0]);
             var b = Parse(args[1]);
             var scenarios = new List<KeyValuePair<string, Action<PlayerStateMachine, Action<string, double>>>>
@@ -39,6 +48,82 @@ namespace GPUAnimBaker.Trace
                 scenario.Value(machine, (label, now) => Console.WriteLine(Line(scenario.Key + "/" + label, machine, now)));
             }
             return 0;
+        }
+
+        static int Usage()
+        {
+            Console.Error.WriteLine("usage: gpuanim-player-trace CLIP_A CLIP_B | --clock CLIP   (each FIRSTROW,FRAMES,ROWS,LOOP,LENGTH)");
+            return 2;
+        }
+
+        /// <summary>The clip of <c>--clock</c>: five fields, whole numbers but for the length; at least one frame, a positive length.</summary>
+        static bool TryParseClock(string text, out PlayerClip clip)
+        {
+            clip = default(PlayerClip);
+            var p = text.Split(',');
+            int firstRow, frames, rows;
+            float length;
+            if (p.Length != 5
+                || !int.TryParse(p[0], NumberStyles.Integer, CultureInfo.InvariantCulture, out firstRow) || firstRow < 0
+                || !int.TryParse(p[1], NumberStyles.Integer, CultureInfo.InvariantCulture, out frames) || frames < 1
+                || !int.TryParse(p[2], NumberStyles.Integer, CultureInfo.InvariantCulture, out rows) || rows < 1
+                || (p[3] != "0" && p[3] != "1")
+                || !float.TryParse(p[4], NumberStyles.Float, CultureInfo.InvariantCulture, out length)
+                || !(length > 0f) || float.IsInfinity(length))
+                return false;
+            clip = new PlayerClip(firstRow, frames, rows, p[3] == "1", length);
+            return true;
+        }
+
+        /// <summary>ClipClock's clip time and frames, per play mode, at play times chosen to hit its edge cases.</summary>
+        static void Clock(PlayerClip clip)
+        {
+            double length = clip.Length;
+            int frames = clip.FrameCount;
+            double intervals = clip.Loop ? frames : Math.Max(frames - 1.0, 1.0);
+            double step = length / intervals;
+            var last = intervals;
+            // In frames (of the clip's sampling): a sample time is shown exactly within 1e-3 of a frame.
+            var offsets = new[]
+            {
+                0.0, 1.0, 2.0, last - 1.0, last,                      // sample times, the last at the length
+                0.5, 2.37, last - 0.5, last - 0.02,                   // mid and late in a frame
+                1.0 + 5e-4, 2.0 - 5e-4, 1.0 + 9e-4, last - 9e-4,      // within a thousandth of a sample: snapped
+                1.0 + 1.5e-3, 2.0 - 1.5e-3, 1.0 + 2e-2, 2.0 - 5e-2,   // just outside it: blended
+                last + 5e-4, last + 0.5, last + 1.0, last + 2.5,      // past the length: loop wrap, ping-pong back
+                -5e-4, -0.5, -1.0, -last - 0.25, -2.0 * last + 0.5,  // negative times
+                2.0 * last, 2.0 * last - 5e-4, 2.0 * last + 0.5,      // a ping-pong cycle's end
+                3.0 * last + 1.5, 4.0 * last + 9e-4, 7.0 * last + 0.25, 10.0 * last + 3.5, // several cycles
+            };
+            var seconds = new[] { 1e-4, -1e-4 };                      // 1e-4 s off a sample time
+            var times = new List<double>();
+            foreach (var o in offsets) times.Add(o * step);
+            foreach (var s in seconds)
+            {
+                times.Add(step + s);
+                times.Add(length + s);
+            }
+            var modes = new[]
+            {
+                new KeyValuePair<string, AnimPlayMode>("loop", AnimPlayMode.Loop),
+                new KeyValuePair<string, AnimPlayMode>("once", AnimPlayMode.Once),
+                new KeyValuePair<string, AnimPlayMode>("pingpong", AnimPlayMode.PingPong),
+            };
+            foreach (var mode in modes)
+                foreach (var time in times)
+                {
+                    var clipTime = ClipClock.ClipTime(time, length, mode.Value);
+                    int frame0, frame1;
+                    double weight;
+                    ClipClock.FramesAt(clipTime, length, frames, clip.Loop, out frame0, out frame1, out weight);
+                    var json = new StringBuilder();
+                    json.Append("{\"mode\": \"").Append(mode.Key).Append("\", \"time\": ").Append(Number(time));
+                    json.Append(", \"clipTime\": ").Append(Number(clipTime));
+                    json.Append(", \"frame0\": ").Append(frame0.ToString(CultureInfo.InvariantCulture));
+                    json.Append(", \"frame1\": ").Append(frame1.ToString(CultureInfo.InvariantCulture));
+                    json.Append(", \"weight\": ").Append(Number(weight)).Append('}');
+                    Console.WriteLine(json.ToString());
+                }
         }
 
         static KeyValuePair<string, Action<PlayerStateMachine, Action<string, double>>> Scenario(

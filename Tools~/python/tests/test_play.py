@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from gpuanim.decode import decode_clip, quantization_bound
+from gpuanim.manifest import load_manifest
 from gpuanim.maps import load_maps
 from gpuanim.play import Afterimage, Instance, Player
 from gpuanim import unitylib
@@ -482,6 +483,51 @@ def test_shader_shows_what_the_core_player_state_machine_says(bundles):
         from_pose = single[from_clip.name].run([t["fromPlayTime"]]).positions[0, 0, 0]
         expected = (1 - t["weight"]) * from_pose + t["weight"] * to_pose
         assert np.abs(got.positions[0, 0, 0] - expected).max() <= tight, t["name"]
+
+
+@pytest.mark.skipif(not TRACE.is_file(), reason=f"{TRACE} is missing: run .ci/setup")
+def test_shader_shows_the_frames_the_core_clip_clock_says(bundles):
+    """ClipClock (the core's restatement of GPUAnimClipTime and GPUAnimFramesAt) names the frames and
+    weight the shader shows, in every play mode, at frame times, near them, mid-frame, across the loop
+    wrap, at negative times, over several cycles and at ping-pong turnarounds."""
+    # Fox's clips are sampled as loops; baked from every other frame, as not looping.
+    checked = set()
+    for bundle in (bundles.bake("Fox", "rgb24"), bundles.bake("Fox", "rgb24", every_other=True)):
+        check_clip_clock(bundles, bundle, checked)
+    assert {loop for loop, *_ in checked} == {True, False}
+    # The times reach the wrap (a loop-sampled clip's last frame blending into frame 0), a not-looping
+    # clip's last frame, and exact samples.
+    assert any(loop and f1 == 0 and f0 > 0 for loop, _, _, f0, f1, _ in checked)
+    assert any(not loop and f1 == f0 + 1 and f1 == frames - 1 for loop, frames, _, f0, f1, _ in checked)
+    assert any(exact for *_, exact in checked)
+
+
+def check_clip_clock(bundles, bundle, checked):
+    """Runs the clock trace for each clip of ``bundle`` and compares; adds what it saw to ``checked``."""
+    import json
+    import subprocess
+    m = load_manifest(bundle)
+    maps = load_maps(m)
+    tight = 1e-5 * np.abs(np.asarray(m.bounds_max) - np.asarray(m.bounds_min)).max()
+    for clip in m.clips:
+        decoded = decode_clip(m, maps, clip)
+        arg = "%d,%d,%d,%d,%r" % (clip.first_row, clip.frames, clip.rows_per_frame, 1 if clip.loop else 0, clip.length)
+        result = subprocess.run([str(TRACE), "--clock", arg], capture_output=True, text=True, check=True)
+        lines = [json.loads(line) for line in result.stdout.splitlines()]
+        modes = sorted({t["mode"] for t in lines})
+        assert modes == ["loop", "once", "pingpong"], modes
+        for mode in modes:
+            rows = [t for t in lines if t["mode"] == mode]
+            assert len(rows) >= 20
+            player = Player(bundle, clip.name, "builtin", mode, hardware_blend=False, compiler=bundles.compiler)
+            got = player.run([t["time"] for t in rows]).positions[:, 0, 0]
+            for t, shown in zip(rows, got):
+                assert 0 <= t["frame0"] < clip.frames and 0 <= t["frame1"] < clip.frames, t
+                expected = (1 - t["weight"]) * decoded[t["frame0"]] + t["weight"] * decoded[t["frame1"]]
+                error = np.abs(shown - expected).max()
+                assert error <= tight, "%s %s at %r: ClipClock says frames %d, %d weight %r; the shader is %.3g off" % (
+                    clip.name, mode, t["time"], t["frame0"], t["frame1"], t["weight"], error)
+                checked.add((clip.loop, clip.frames, mode, t["frame0"], t["frame1"], t["weight"] == 0))
 
 
 # gpuanim-play on bad input: one line naming the argument or file, exit 2, no traceback, and
