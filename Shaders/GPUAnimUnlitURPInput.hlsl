@@ -32,21 +32,8 @@ CBUFFER_START(UnityPerMaterial)
     float _AnimStep;
 CBUFFER_END
 
-// Per instance (GPUAnimPlayer writes them per renderer): Unity's array-of-structs instancing
-// buffer, whose members do not clash with the UnityPerMaterial names above.
-#ifdef UNITY_INSTANCING_ENABLED
-UNITY_INSTANCING_BUFFER_START(GPUAnimInstance)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClip)
-    UNITY_DEFINE_INSTANCED_PROP(float, _AnimLength)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTime)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimFade)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClipFrom)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTimeFrom)
-UNITY_INSTANCING_BUFFER_END(GPUAnimInstance)
-#define GPUANIM_INSTANCE(name) UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, name)
-#else
-#define GPUANIM_INSTANCE(name) name
-#endif
+// Per instance (GPUAnimPlayer writes them per renderer): the instancing buffer, or the copies above.
+#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimInstance.hlsl"
 
 sampler2D _MainTex;
 TEXTURE2D_FLOAT(_AnimMap);

@@ -49,20 +49,9 @@ float _GPUAnimTime;
 // An inline sampler state (Unity reads "point" and "clamp" from its name) for the exact fetches.
 SamplerState sampler_GPUAnim_PointClamp;
 
-#if defined(UNITY_INSTANCING_ENABLED) && !defined(GPUANIM_INSTANCE)
-// Per instance: the same instancing buffer as the hand-written shaders (GPUAnimUnlitURPInput.hlsl).
-UNITY_INSTANCING_BUFFER_START(GPUAnimInstance)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClip)
-    UNITY_DEFINE_INSTANCED_PROP(float, _AnimLength)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTime)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimFade)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimClipFrom)
-    UNITY_DEFINE_INSTANCED_PROP(float4, _AnimTimeFrom)
-UNITY_INSTANCING_BUFFER_END(GPUAnimInstance)
-#define GPUANIM_SHADERGRAPH_INSTANCE(name, input) UNITY_ACCESS_INSTANCED_PROP(GPUAnimInstance, name)
-#else
-#define GPUANIM_SHADERGRAPH_INSTANCE(name, input) input
-#endif
+// Per instance: the hand-written URP shaders' instancing buffer (GPUANIM_INSTANCE_OR reads an
+// instance's value in instanced variants, else the node's input).
+#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimInstance.hlsl"
 
 // The whole node in float, whatever the convention: position, normal, tangent and alpha of one
 // vertex at clock time _GPUAnimTime. texelSize = (1 / width, 1 / height, width, height).
@@ -73,10 +62,10 @@ void GPUAnimShaderGraphDecode(float2 uv3, Texture2D map, Texture2D mapLow, Textu
     out float3 position, out float3 normal, out float3 tangent, out float alpha)
 {
     GPUAnimPlayback to, from;
-    GPUAnimMakePlaybacks(GPUANIM_SHADERGRAPH_INSTANCE(_AnimClip, clip), GPUANIM_SHADERGRAPH_INSTANCE(_AnimLength, length),
-        GPUANIM_SHADERGRAPH_INSTANCE(_AnimTime, time), GPUANIM_SHADERGRAPH_INSTANCE(_AnimClipFrom, clipFrom),
-        GPUANIM_SHADERGRAPH_INSTANCE(_AnimTimeFrom, timeFrom), to, from);
-    fade = GPUANIM_SHADERGRAPH_INSTANCE(_AnimFade, fade);
+    GPUAnimMakePlaybacks(GPUANIM_INSTANCE_OR(_AnimClip, clip), GPUANIM_INSTANCE_OR(_AnimLength, length),
+        GPUANIM_INSTANCE_OR(_AnimTime, time), GPUANIM_INSTANCE_OR(_AnimClipFrom, clipFrom),
+        GPUANIM_INSTANCE_OR(_AnimTimeFrom, timeFrom), to, from);
+    fade = GPUANIM_INSTANCE_OR(_AnimFade, fade);
     float4 afterimage = float4(copyCount, fadeStep, animStep, 0.0);
     GPUAnimVertex animated = GPUAnimAnimate(map, mapLow, mapSampler, sampler_GPUAnim_PointClamp, texelSize, uv3,
         _GPUAnimTime, to, from, fade, samplerParams, samplerScale, afterimage, offsetStep, hardwareBlend > 0.5,

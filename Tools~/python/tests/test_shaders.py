@@ -75,14 +75,19 @@ def instancing_buffer(text: str):
 
 def test_shader_graph_node_reads_the_hand_written_shaders_per_instance_properties():
     """GPUAnimPlayer's per-renderer values reach a Shader Graph material through the same instancing
-    buffer, with the same members, as the hand-written URP shaders'; the node's playback inputs are
-    the same properties."""
+    buffer as the hand-written shaders': the URP inputs and the node include one declaration of it,
+    whose members are the Built-in shaders' too; the node reads every member in place of its input."""
+    include = '#include "Packages/com.gpuanimbaker.baker/Shaders/GPUAnimInstance.hlsl"'
+    members = instancing_buffer((SHADERS / "GPUAnimInstance.hlsl").read_text())
+    assert members and len(members) == 6
     graph = (SHADERS / "ShaderGraph" / "GPUAnimShaderGraph.hlsl").read_text()
-    for source in ("GPUAnimUnlitURPInput.hlsl", "GPUAnimLitURPInput.hlsl"):
-        members = instancing_buffer((SHADERS / source).read_text())
-        assert members and instancing_buffer(graph) == members, source
-    for _, name in instancing_buffer(graph):
-        assert re.search(r"GPUANIM_SHADERGRAPH_INSTANCE\(%s," % name, graph), name
+    for source in ("GPUAnimUnlitURPInput.hlsl", "GPUAnimLitURPInput.hlsl", "ShaderGraph/GPUAnimShaderGraph.hlsl"):
+        text = (SHADERS / source).read_text()
+        assert include in text and instancing_buffer(text) is None, source
+    for source in ("GPUAnimUnlitBuiltin.cginc", "GPUAnimLitBuiltin.cginc"):
+        assert instancing_buffer((SHADERS / source).read_text()) == members, source
+    for _, name in members:
+        assert re.search(r"GPUANIM_INSTANCE_OR\(%s," % name, graph), name
 
 
 def test_decode_include_is_stateless():
